@@ -1,0 +1,150 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+#include "atom_vec_sphere_liquid.h"
+
+#include "atom.h"
+#include "error.h"
+#include "input.h"
+
+#include <cstring>
+#include <map>
+
+using namespace LAMMPS_NS;
+
+// room for the sphere fields, the quaternion and bookkeeping on top of the N' liquid values
+static constexpr int EXCHANGE_EXTRA = 64;
+
+// N' requested with the atom_style command, per Atom instance: read_restart replaces the
+// style with the one stored in the file, and a different N' there must not pass silently
+static std::map<const Atom *, int> requested_npoints;
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSphereLiquid::AtomVecSphereLiquid(LAMMPS *lmp) :
+    AtomVec(lmp), AtomVecSphere(lmp), npoints(1), liquid(nullptr), quat(nullptr)
+{
+  atom->quat_flag = 1;
+
+  // the liquid array is registered by the package, not by the core Atom class;
+  // a previous instance of this style may have registered it already: re-point it
+  bool found = false;
+  for (auto &item : atom->peratom) {
+    if (item.name == "liquid") {
+      item.address = &liquid;
+      item.datatype = Atom::DOUBLE;
+      item.cols = 1;
+      found = true;
+    }
+  }
+  if (!found) atom->add_peratom("liquid", &liquid, Atom::DOUBLE, 1);
+
+  // quat travels with omega to ghosts (bridge formation on a ghost needs its orientation);
+  // liquid travels only with atoms that migrate or are written to restarts, and to ghosts at
+  // reneighboring, never with the per-step communication
+  fields_grow.insert(fields_grow.end(), {"quat", "liquid"});
+  fields_copy.insert(fields_copy.end(), {"quat", "liquid"});
+  fields_comm_vel.insert(fields_comm_vel.end(), {"quat"});
+  fields_border.insert(fields_border.end(), {"liquid"});
+  fields_border_vel.insert(fields_border_vel.end(), {"quat", "liquid"});
+  fields_exchange.insert(fields_exchange.end(), {"quat", "liquid"});
+  fields_restart.insert(fields_restart.end(), {"quat", "liquid"});
+  fields_create.insert(fields_create.end(), {"quat", "liquid"});
+}
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSphereLiquid::~AtomVecSphereLiquid()
+{
+  // keep the requested N' only while read_restart replaces this style
+  const char *cmd = lmp->input ? lmp->input->command : nullptr;
+  if (!cmd || strcmp(cmd, "read_restart") != 0) requested_npoints.erase(atom);
+}
+
+/* ----------------------------------------------------------------------
+   one argument: number of Fibonacci lattice points N' per particle
+------------------------------------------------------------------------- */
+
+void AtomVecSphereLiquid::process_args(int narg, char **arg)
+{
+  if (narg != 1)
+    error->all(FLERR, "atom_style sphere/liquid needs exactly one argument, the number of "
+                      "lattice points N' (an odd integer in [1, {}]), got {} arguments",
+               MAX_LATTICE_POINTS, narg);
+
+  const std::string word = arg[0];
+  const bool is_int = utils::is_integer(word);
+  const long value = is_int ? std::strtol(arg[0], nullptr, 10) : 0;
+  if (!is_int || value < 1 || value > MAX_LATTICE_POINTS || value % 2 == 0)
+    error->all(FLERR, "atom_style sphere/liquid: number of lattice points N' must be an odd "
+                      "integer in [1, {}] (1 = film model), got '{}'",
+               MAX_LATTICE_POINTS, word);
+  npoints = static_cast<int>(value);
+
+  const char *cmd = lmp->input ? lmp->input->command : nullptr;
+  if (cmd && strcmp(cmd, "read_restart") == 0) {
+    auto it = requested_npoints.find(atom);
+    if (it != requested_npoints.end() && it->second != npoints)
+      error->all(FLERR, "read_restart: the restart file has atom_style sphere/liquid {} but "
+                        "the input asked for atom_style sphere/liquid {}; the lattice size "
+                        "of a restart cannot be changed",
+                 npoints, it->second);
+  }
+  requested_npoints[atom] = npoints;
+
+  atom->add_peratom_change_columns("liquid", npoints);
+  maxexchange = npoints + EXCHANGE_EXTRA;
+
+  setup_fields();
+}
+
+/* ----------------------------------------------------------------------
+   set local copies of all grow ptrs used by this class, except defaults
+------------------------------------------------------------------------- */
+
+void AtomVecSphereLiquid::grow_pointers()
+{
+  AtomVecSphere::grow_pointers();
+  quat = atom->quat;
+  // liquid is grown through its own registration: nothing to fetch from Atom
+}
+
+/* ----------------------------------------------------------------------
+   new particles start dry with the identity orientation
+------------------------------------------------------------------------- */
+
+void AtomVecSphereLiquid::create_atom_post(int ilocal)
+{
+  AtomVecSphere::create_atom_post(ilocal);
+  quat[ilocal][0] = 1.0;
+  quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   data files use the sphere format and carry no liquid: start dry, identity orientation
+------------------------------------------------------------------------- */
+
+void AtomVecSphereLiquid::data_atom_post(int ilocal)
+{
+  AtomVecSphere::data_atom_post(ilocal);
+  quat[ilocal][0] = 1.0;
+  quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
+  for (int k = 0; k < npoints; ++k) liquid[ilocal][k] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSphereLiquid *AtomVecSphereLiquid::require(LAMMPS *lmp, const std::string &who)
+{
+  auto *avec = dynamic_cast<AtomVecSphereLiquid *>(lmp->atom->avec);
+  if (!avec)
+    lmp->error->all(FLERR, "{} requires atom_style sphere/liquid (current atom style: {})", who,
+                    lmp->atom->atom_style ? lmp->atom->atom_style : "none");
+  return avec;
+}

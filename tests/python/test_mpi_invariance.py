@@ -1,0 +1,109 @@
+"""Per-atom liquid and orientation are the same, by atom ID and bit for bit, whatever the
+number of MPI ranks, and after a restart in the middle of the run. The deck moves wet
+particles through a periodic box so that they migrate between ranks many times."""
+import math
+import os
+import subprocess
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+LMP = os.environ.get("GRANLIQ_LMP", "lmp")
+MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+
+
+def run_lammps(deck, nprocs, workdir, **variables):
+    cmd = [MPIEXEC, "--oversubscribe", "-np", str(nprocs), LMP, "-in", os.path.join(HERE, deck),
+           "-log", "log.%s.%d" % (variables.get("out", "run"), nprocs), "-screen", "none",
+           "-nocite"]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
+    if proc.returncode != 0:
+        raise RuntimeError("LAMMPS failed: %s\n%s\n%s" % (" ".join(cmd), proc.stdout, proc.stderr))
+
+
+def write_data_file(path):
+    """512 beads on a jittered cubic lattice in a 2 cm periodic box; every other one is the
+    small additive (r = 0.46 mm), the rest filler (r = 0.92 mm); glass, 2500 kg/m^3."""
+    lines = ["LAMMPS data file: filler and additive beads", "", "512 atoms", "2 atom types", "",
+             "0 0.02 xlo xhi", "0 0.02 ylo yhi", "0 0.02 zlo zhi", "", "Atoms # sphere", ""]
+    atom_id = 0
+    for ix in range(8):
+        for iy in range(8):
+            for iz in range(8):
+                atom_id += 1
+                jitter = [0.0002 * math.sin(atom_id * f) for f in (1.1, 2.3, 3.7)]
+                pos = [0.0025 * (i + 0.5) + j for i, j in zip((ix, iy, iz), jitter)]
+                kind = 1 if (ix + iy + iz) % 2 == 0 else 2
+                diameter = 0.00184 if kind == 1 else 0.00092
+                lines.append("%d %d %.6g 2500 %.9g %.9g %.9g" % (atom_id, kind, diameter, *pos))
+    with open(path, "w") as handle:
+        handle.write("\n".join(lines) + "\n")
+
+
+def read_dump(path):
+    """Rows of the last snapshot keyed by atom ID, as the exact text LAMMPS wrote."""
+    with open(path) as handle:
+        lines = handle.read().splitlines()
+    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
+    rows = {}
+    for line in lines[start:]:
+        words = line.split()
+        rows[int(words[0])] = words[1:]
+    return rows
+
+
+class MpiInvariance(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = cls.tmp.name
+        write_data_file(os.path.join(cls.dir, "data.migration"))
+        for nprocs in (1, 2, 4):
+            run_lammps("in.migration", nprocs, cls.dir, out="np%d" % nprocs, nsteps=2000)
+        cls.reference = read_dump(os.path.join(cls.dir, "np1.dump"))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_reference_is_wet_and_has_moved(self):
+        self.assertEqual(len(self.reference), 512)
+        liquid = sum(float(row[6]) for row in self.reference.values())
+        # filler beads at 5 wt.% (0.125 V_p each), additive beads with 2e-12 m^3 each
+        filler_volume = 0.125 * 4.0 / 3.0 * 3.141592653589793 * 0.00092 ** 3
+        nfiller = sum(1 for row in self.reference.values() if float(row[6]) > 1e-11)
+        self.assertEqual(nfiller, 256)
+        expected = nfiller * filler_volume + (512 - nfiller) * 2e-12
+        self.assertAlmostEqual(liquid / expected, 1.0, places=12)
+        # the additive's liquid sits on a cap: most of its lattice points are dry
+        additive_wet = [sum(1 for v in row[11:] if float(v) > 0.0)
+                        for row in self.reference.values() if len(row) > 11 and float(row[6]) < 3e-12]
+        self.assertTrue(additive_wet)
+        self.assertTrue(all(0 < n < 151 // 4 for n in additive_wet))
+        # most atoms crossed a periodic boundary (and so the boundaries between ranks)
+        crossed = sum(1 for row in self.reference.values() if any(int(v) != 0 for v in row[3:6]))
+        self.assertGreater(crossed, 384)
+
+    def test_two_and_four_ranks_are_bitwise_equal(self):
+        for nprocs in (2, 4):
+            rows = read_dump(os.path.join(self.dir, "np%d.dump" % nprocs))
+            self.assertEqual(rows.keys(), self.reference.keys())
+            for atom_id, row in self.reference.items():
+                self.assertEqual(rows[atom_id], row, "atom %d on %d ranks" % (atom_id, nprocs))
+
+    def test_restart_in_the_middle_continues_exactly(self):
+        for nprocs in (1, 2):
+            out = "half%d" % nprocs
+            run_lammps("in.migration", nprocs, self.dir, out=out, restart_at=1000)
+            run_lammps("in.migration_restart", nprocs, self.dir, out=out, nsteps=1000)
+            rows = read_dump(os.path.join(self.dir, out + ".dump"))
+            self.assertEqual(rows.keys(), self.reference.keys())
+            for atom_id, row in self.reference.items():
+                # orientation and liquid bitwise; positions too (same arithmetic after restart)
+                self.assertEqual(rows[atom_id], row, "atom %d, restart on %d ranks" % (atom_id, nprocs))
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -169,7 +169,9 @@ double GranularLiquid::willett_numeric_fplus(double s_plus, double v_star, doubl
   const double f1 = (-0.44507 + 0.050832 * t - 1.1466 * t2) +
       (-0.1119 - 0.000411 * t - 0.1490 * t2) * x + (-0.012101 - 0.0036456 * t - 0.01255 * t2) * x2 +
       (-0.0005 - 0.0003505 * t - 0.00029076 * t2) * x3;
-  if (!(s_plus > 0.0)) return std::exp(f1);
+  // outside its fitted volume range the cubic f1 runs away (V* -> 0 gives exp(f1) -> inf):
+  // F+ is kept at or below the Derjaguin bound 1 that the fit satisfies inside the range
+  if (!(s_plus > 0.0)) return std::exp(std::min(0.0, f1));
   const double f2 = (1.9222 - 0.57473 * t - 1.2918 * t2) +
       (-0.0668 - 0.1201 * t - 0.22574 * t2) * x + (-0.0013375 - 0.0068988 * t - 0.01137 * t2) * x2;
   const double f3 = (1.268 - 0.01396 * t - 0.23566 * t2) + (0.198 + 0.092 * t - 0.06418 * t2) * x +
@@ -178,7 +180,7 @@ double GranularLiquid::willett_numeric_fplus(double s_plus, double v_star, doubl
       (0.03345 + 0.04543 * t - 0.09056 * t2) * x + (0.0018574 + 0.004456 * t - 0.006257 * t2) * x2;
   const double ls = std::log(s_plus);
   const double inner = std::min(MAX_EXP_ARG, f3 * ls + f4 * ls * ls);
-  return std::exp(std::max(-MAX_EXP_ARG, f1 - f2 * std::exp(inner)));
+  return std::exp(std::max(-MAX_EXP_ARG, std::min(0.0, f1 - f2 * std::exp(inner))));
 }
 
 /* ----------------------------------------------------------------------

@@ -13,7 +13,8 @@
 //    while the Mikami wall regression is defined with R = Ri (the particle radius)
 //  * contact angles in radians, allowed range [0, pi)
 //  * any consistent unit system: the laws only use S/R, V/R^3 and F/(R gamma)
-//  * the returned force is the magnitude of the attraction along the centre line
+//  * the returned force is the attraction along the centre line; it is negative (repulsive)
+//    only if the effective cos(theta) is negative (poorly wetting pairs, theta > 90 deg)
 //  * the hot-path functions do not allocate, do not throw and do not return NaN for arguments
 //    that pass the validate_* checks; V = 0 gives F = 0 (no liquid, no bridge)
 

@@ -38,8 +38,9 @@ double transfer_fraction(TransferRule rule, const TransferInput &in);
 // the smaller share directly)
 void split_volume(double volume, double fraction_i, double &vi, double &vj);
 
-// the two steps together, symmetric under i <-> j bit for bit for all rules except
-// NECK_SPLIT (whose symmetry is the caller's table)
+// the two steps together: the smaller share is g V, the larger is V minus it (bit for bit),
+// so the split is symmetric under i <-> j bit for bit for all rules except NECK_SPLIT
+// (whose symmetry is the caller's table)
 void split_bridge(TransferRule rule, const TransferInput &in, double volume, double &vi,
                   double &vj);
 

@@ -1,0 +1,752 @@
+/* ----------------------------------------------------------------------
+   GRANULAR-LIQUID package for LAMMPS.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#include "liquid_young_laplace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+using namespace GranularLiquid;
+
+namespace {
+
+constexpr double PI = 3.14159265358979323846;
+constexpr double HALF_PI = 0.5 * PI;
+
+// local error tolerance of the Dormand-Prince integrator (per unit neck radius)
+constexpr double ODE_TOLERANCE = 1e-11;
+constexpr int MAX_ODE_STEPS = 20000;
+// meridians longer than this (in Ri) are not pendular bridges
+constexpr double MAX_ARC_LENGTH = 40.0;
+// contact lines beyond this filling angle are rejected (not a pendular bridge)
+constexpr double MAX_FILLING_ANGLE = 0.75 * PI;
+
+// relative volume residual |ln(V/V_target)| accepted by the inner solve
+constexpr double VOLUME_TOLERANCE = 1e-13;
+constexpr int MAX_ROOT_ITERATIONS = 80;
+constexpr int MAX_BRACKET_STEPS = 40;
+
+// neck-radius scan that brackets the rupture point: yn = SCAN_START * V^(1/3) * SCAN_RATIO^k
+constexpr double SCAN_START = 0.07;
+constexpr double SCAN_RATIO = 1.3;
+constexpr int MAX_SCAN_POINTS = 48;
+constexpr double MAX_NECK_RADIUS = 3.0;
+// relative step of the central difference dS/dyn used to pin down the rupture point
+constexpr double FOLD_DIFF_STEP = 1e-4;
+
+struct Params {
+  bool plane;
+  double r;       // Rj / Ri
+  double thi, thj;
+};
+
+/* ----------------------------------------------------------------------
+   meridian state z = (x, y, psi, w) as a function of arc length s:
+   x' = cos psi, y' = sin psi, psi' = cos(psi)/y - kappa, w' = pi y^2 cos psi
+   kappa = dP Ri / gamma is the sum of the principal curvatures; w = pi int y^2 dx.
+   dir = -1 integrates towards decreasing s (sigma = |s| is the step variable).
+------------------------------------------------------------------------- */
+
+inline void meridian_rhs(const double *z, double kappa, double dir, double *dz)
+{
+  const double c = std::cos(z[2]);
+  const double s = std::sin(z[2]);
+  dz[0] = dir * c;
+  dz[1] = dir * s;
+  dz[2] = dir * (c / z[1] - kappa);
+  dz[3] = dir * PI * z[1] * z[1] * c;
+}
+
+// one Dormand-Prince 5(4) step; k1 = f(z) on entry, k7 = f(z5) on exit (FSAL)
+void dormand_prince_step(const double *z, const double *k1, double h, double kappa, double dir,
+                         double *z5, double *err, double *k7)
+{
+  static constexpr double A21 = 1.0 / 5.0;
+  static constexpr double A31 = 3.0 / 40.0, A32 = 9.0 / 40.0;
+  static constexpr double A41 = 44.0 / 45.0, A42 = -56.0 / 15.0, A43 = 32.0 / 9.0;
+  static constexpr double A51 = 19372.0 / 6561.0, A52 = -25360.0 / 2187.0,
+                          A53 = 64448.0 / 6561.0, A54 = -212.0 / 729.0;
+  static constexpr double A61 = 9017.0 / 3168.0, A62 = -355.0 / 33.0, A63 = 46732.0 / 5247.0,
+                          A64 = 49.0 / 176.0, A65 = -5103.0 / 18656.0;
+  static constexpr double B1 = 35.0 / 384.0, B3 = 500.0 / 1113.0, B4 = 125.0 / 192.0,
+                          B5 = -2187.0 / 6784.0, B6 = 11.0 / 84.0;
+  static constexpr double E1 = 71.0 / 57600.0, E3 = -71.0 / 16695.0, E4 = 71.0 / 1920.0,
+                          E5 = -17253.0 / 339200.0, E6 = 22.0 / 525.0, E7 = -1.0 / 40.0;
+  double k2[4], k3[4], k4[4], k5[4], k6[4], t[4];
+  for (int m = 0; m < 4; ++m) t[m] = z[m] + h * A21 * k1[m];
+  meridian_rhs(t, kappa, dir, k2);
+  for (int m = 0; m < 4; ++m) t[m] = z[m] + h * (A31 * k1[m] + A32 * k2[m]);
+  meridian_rhs(t, kappa, dir, k3);
+  for (int m = 0; m < 4; ++m) t[m] = z[m] + h * (A41 * k1[m] + A42 * k2[m] + A43 * k3[m]);
+  meridian_rhs(t, kappa, dir, k4);
+  for (int m = 0; m < 4; ++m)
+    t[m] = z[m] + h * (A51 * k1[m] + A52 * k2[m] + A53 * k3[m] + A54 * k4[m]);
+  meridian_rhs(t, kappa, dir, k5);
+  for (int m = 0; m < 4; ++m)
+    t[m] = z[m] + h * (A61 * k1[m] + A62 * k2[m] + A63 * k3[m] + A64 * k4[m] + A65 * k5[m]);
+  meridian_rhs(t, kappa, dir, k6);
+  for (int m = 0; m < 4; ++m)
+    z5[m] = z[m] + h * (B1 * k1[m] + B3 * k3[m] + B4 * k4[m] + B5 * k5[m] + B6 * k6[m]);
+  meridian_rhs(z5, kappa, dir, k7);
+  for (int m = 0; m < 4; ++m)
+    err[m] = h * (E1 * k1[m] + E3 * k3[m] + E4 * k4[m] + E5 * k5[m] + E6 * k6[m] + E7 * k7[m]);
+}
+
+/* ----------------------------------------------------------------------
+   contact conditions: body 0 = sphere i (radius 1), body 1 = sphere j (radius r) or plane.
+   On sphere i the meridian leaves the solid at filling angle beta_i with tangent angle
+   psi = beta_i + theta_i - pi/2, and y = sin(beta_i): g_i = y - cos(theta_i - psi) = 0.
+   On sphere j it arrives with psi = pi/2 - beta_j - theta_j: g_j = y - r cos(theta_j + psi).
+   On a plane normal to the axis it arrives with psi = pi/2 - theta_j.
+------------------------------------------------------------------------- */
+
+inline double contact_function(const Params &p, int body, const double *z)
+{
+  if (body == 0) return z[1] - std::cos(p.thi - z[2]);
+  if (p.plane) return z[2] - (HALF_PI - p.thj);
+  return z[1] - p.r * std::cos(p.thj + z[2]);
+}
+
+// d g / d sigma along the integration direction (dz = f(z) * dir)
+inline double contact_rate(const Params &p, int body, const double *z, const double *dz)
+{
+  if (body == 0) return dz[1] - std::sin(p.thi - z[2]) * dz[2];
+  if (p.plane) return dz[2];
+  return dz[1] + p.r * std::sin(p.thj + z[2]) * dz[2];
+}
+
+inline double filling_angle(const Params &p, int body, double psi)
+{
+  if (body == 0) return HALF_PI - p.thi + psi;
+  if (p.plane) return 0.0;
+  return HALF_PI - p.thj - psi;
+}
+
+struct Contact {
+  int body;
+  double g_neck;    // contact function at the neck, sets which sign change is searched for
+  bool found;
+  double sigma;     // arc length from the neck
+  double z[4];
+};
+
+// integrate from the neck (x = 0, y = yn, psi = 0) in direction dir until every contact in
+// list has been crossed; false if the meridian degenerates first
+bool integrate_side(const Params &p, double yn, double kappa, double dir, Contact *list, int n)
+{
+  double z[4] = {0.0, yn, 0.0, 0.0};
+  double k1[4];
+  meridian_rhs(z, kappa, dir, k1);
+  const double curvature = std::fabs(k1[2]) + 1.0 / yn;
+  double h = 0.05 / curvature;
+  double sigma = 0.0;
+  int pending = n;
+  const double w_scale = yn * yn * yn;
+
+  for (int step = 0; step < MAX_ODE_STEPS && pending > 0; ++step) {
+    double z5[4], err[4], k7[4];
+    dormand_prince_step(z, k1, h, kappa, dir, z5, err, k7);
+    const double e0 = std::fabs(err[0]) / (yn + std::fabs(z5[0]));
+    const double e1 = std::fabs(err[1]) / (yn + std::fabs(z5[1]));
+    const double e2 = std::fabs(err[2]);
+    const double e3 = std::fabs(err[3]) / (w_scale + std::fabs(z5[3]));
+    double e = std::max(std::max(e0, e1), std::max(e2, e3)) / ODE_TOLERANCE;
+    if (!(e == e)) e = 1e10;    // NaN (y crossed zero inside the step): shrink
+    if (e > 1.0 || !(z5[1] > 0.0)) {
+      h *= std::max(0.1, 0.9 * std::pow(std::max(e, 1.0), -0.2));
+      if (h < 1e-14 * yn) return false;
+      continue;
+    }
+
+    for (int c = 0; c < n; ++c) {
+      Contact &ct = list[c];
+      if (ct.found) continue;
+      const double g_start = contact_function(p, ct.body, z);
+      const double g_end = contact_function(p, ct.body, z5);
+      const bool crossed = (ct.g_neck < 0.0) ? (g_end >= 0.0) : (g_end < 0.0);
+      if (!crossed) continue;
+      // root of g on [0, h]: Newton on the step length, safeguarded by bisection
+      double ta = 0.0, ga = g_start, tb = h;
+      double t = (ga != g_end) ? h * ga / (ga - g_end) : 0.5 * h;
+      if (!(t > ta && t < tb)) t = 0.5 * h;
+      double zt[4], et[4], kt[4];
+      for (int it = 0; it < 50; ++it) {
+        dormand_prince_step(z, k1, t, kappa, dir, zt, et, kt);
+        const double gt = contact_function(p, ct.body, zt);
+        if ((gt < 0.0) == (ga < 0.0)) {
+          ta = t;
+          ga = gt;
+        } else {
+          tb = t;
+        }
+        if (std::fabs(gt) < 1e-15 || tb - ta < 1e-15 * h) break;
+        const double rate = contact_rate(p, ct.body, zt, kt);
+        double tn = (rate != 0.0) ? t - gt / rate : 0.5 * (ta + tb);
+        if (!(tn > ta && tn < tb)) tn = 0.5 * (ta + tb);
+        if (std::fabs(tn - t) < 1e-15 * h) {
+          t = tn;
+          dormand_prince_step(z, k1, t, kappa, dir, zt, et, kt);
+          break;
+        }
+        t = tn;
+      }
+      ct.found = true;
+      ct.sigma = sigma + t;
+      for (int m = 0; m < 4; ++m) ct.z[m] = zt[m];
+      --pending;
+    }
+
+    for (int m = 0; m < 4; ++m) {
+      z[m] = z5[m];
+      k1[m] = k7[m];
+    }
+    sigma += h;
+    if (pending == 0) break;
+    if (std::fabs(z[2]) > PI || sigma > MAX_ARC_LENGTH) return false;
+    h *= std::min(4.0, 0.9 * std::pow(std::max(e, 1e-8), -0.2));
+  }
+  return pending == 0;
+}
+
+inline double cap_volume(double radius, double height)
+{
+  return PI * height * height * (3.0 * radius - height) / 3.0;
+}
+
+// volume shared by two overlapping spheres (lens) at centre distance d
+inline double lens_volume(double r1, double r2, double d)
+{
+  const double depth = r1 + r2 - d;
+  if (depth <= 0.0) return 0.0;
+  return PI * depth * depth * (d * d + 2.0 * d * (r1 + r2) - 3.0 * (r1 - r2) * (r1 - r2)) /
+      (12.0 * d);
+}
+
+struct Shot {
+  bool ok = false;
+  double yn = 0.0, kappa = 0.0;
+  double separation = 0.0, volume = 0.0;
+  double beta_i = 0.0, beta_j = 0.0;
+  double volume_i = 0.0;    // liquid between contact line i and the neck plane
+  double force = 0.0, mismatch = 0.0;
+};
+
+// the bridge whose meridian has its neck (psi = 0) at radius yn and curvature sum kappa;
+// a neck outside the wetted part (monotone profile) is allowed: both contacts on one side
+Shot shoot(const Params &p, double yn, double kappa)
+{
+  Shot shot;
+  shot.yn = yn;
+  shot.kappa = kappa;
+  const double z0[4] = {0.0, yn, 0.0, 0.0};
+  Contact ci{0, contact_function(p, 0, z0), false, 0.0, {0, 0, 0, 0}};
+  Contact cj{1, contact_function(p, 1, z0), false, 0.0, {0, 0, 0, 0}};
+  const bool i_behind = ci.g_neck < 0.0;    // contact i at s < 0 (the usual case)
+  const bool j_ahead = cj.g_neck < 0.0;     // contact j at s > 0 (the usual case)
+  if (!i_behind && !j_ahead) return shot;
+
+  Contact back[2], ahead[2];
+  int nback = 0, nahead = 0;
+  (i_behind ? back[nback++] : ahead[nahead++]) = ci;
+  (j_ahead ? ahead[nahead++] : back[nback++]) = cj;
+  if (nback && !integrate_side(p, yn, kappa, -1.0, back, nback)) return shot;
+  if (nahead && !integrate_side(p, yn, kappa, 1.0, ahead, nahead)) return shot;
+
+  const Contact *a = nullptr, *b = nullptr;
+  for (int c = 0; c < nback; ++c) (back[c].body == 0 ? a : b) = &back[c];
+  for (int c = 0; c < nahead; ++c) (ahead[c].body == 0 ? a : b) = &ahead[c];
+  // with both contacts on one side, j must lie between i and the neck
+  if (nback == 2 && !(a->sigma > b->sigma)) return shot;
+  if (nahead == 2 && !(b->sigma > a->sigma)) return shot;
+
+  const double beta_i = filling_angle(p, 0, a->z[2]);
+  const double beta_j = filling_angle(p, 1, b->z[2]);
+  if (!(beta_i > 0.0 && beta_i < MAX_FILLING_ANGLE)) return shot;
+  if (!p.plane && !(beta_j > 0.0 && beta_j < MAX_FILLING_ANGLE)) return shot;
+
+  // axial positions of the sphere surfaces (points nearest to the other body)
+  const double surface_i = a->z[0] + (1.0 - std::cos(beta_i));
+  const double surface_j = p.plane ? b->z[0] : b->z[0] - p.r * (1.0 - std::cos(beta_j));
+  const double separation = surface_j - surface_i;
+  const double cap_i = cap_volume(1.0, 1.0 - std::cos(beta_i));
+  const double cap_j = p.plane ? 0.0 : cap_volume(p.r, p.r * (1.0 - std::cos(beta_j)));
+  double volume = b->z[3] - a->z[3] - cap_i - cap_j;
+  // overlap (used only while bracketing S = 0): solid counted twice in the caps
+  if (separation < 0.0) {
+    if (p.plane)
+      volume += cap_volume(1.0, -separation);
+    else
+      volume += lens_volume(1.0, p.r, 1.0 + p.r + separation);
+  }
+  if (!(volume > 0.0)) return shot;
+
+  shot.separation = separation;
+  shot.volume = volume;
+  shot.beta_i = beta_i;
+  shot.beta_j = beta_j;
+  shot.volume_i = -a->z[3] - cap_i;
+  // axial force through any cross-section (first integral of the Young-Laplace equation)
+  shot.force = 2.0 * yn - kappa * yn * yn;
+  const double force_a = 2.0 * a->z[1] * std::cos(a->z[2]) - kappa * a->z[1] * a->z[1];
+  const double force_b = 2.0 * b->z[1] * std::cos(b->z[2]) - kappa * b->z[1] * b->z[1];
+  shot.mismatch = std::max(std::fabs(force_a - shot.force), std::fabs(force_b - shot.force)) /
+      std::max(std::fabs(shot.force), 1e-300);
+  shot.ok = true;
+  return shot;
+}
+
+// curvature of the neck from q = ln(rho / yn), rho = meridional radius of curvature at the neck;
+// q in (-inf, inf) maps onto every neck (kappa < 1/yn)
+inline double neck_kappa(double yn, double q)
+{
+  return (1.0 - std::exp(-q)) / yn;
+}
+
+/* ----------------------------------------------------------------------
+   constant-volume branch: for each neck radius yn one profile with volume V,
+   S(yn) rises from the pinched (unstable) end to the rupture point yn_c, then
+   falls through S = 0 at contact (stable part: yn_c < yn <= yn_0)
+------------------------------------------------------------------------- */
+
+class ConstantVolumeBranch {
+ public:
+  ConstantVolumeBranch(const Params &p_in, double volume_in) :
+      p(p_in), volume(volume_in), q_guess(0.0)
+  {
+  }
+
+  // profile with neck radius yn and the target volume
+  bool at_neck(double yn, Shot &shot);
+  bool find_rupture();
+  bool find_contact();
+  // stable profile at 0 < S < S_c; yn_lo / yn_hi narrow the search (from a previous node)
+  bool at_separation(double separation, Shot &shot, double yn_lo, double yn_hi);
+
+  const Params p;
+  const double volume;
+  double q_guess;
+  Shot rupture, contact;
+  double yn_rupture = 0.0, yn_contact = 0.0;
+
+ private:
+  double yn_below_contact = 0.0, yn_above_contact = 0.0;    // bracket of S = 0 from the scan
+  bool separation_slope(double yn, double &slope);
+};
+
+struct Residual {
+  bool valid;
+  double value;    // ln(V / V_target) when valid
+  int sign;
+};
+
+bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
+{
+  const double log_target = std::log(volume);
+  auto evaluate = [&](double q, Shot &s) {
+    s = shoot(p, yn, neck_kappa(yn, q));
+    // no contact found: the meridian is too long and flat, i.e. "too much volume"
+    if (!s.ok) return Residual{false, 0.0, 1};
+    const double r = std::log(s.volume) - log_target;
+    return Residual{true, r, r < 0.0 ? -1 : 1};
+  };
+
+  Shot sa, sb, sc;
+  double qa = q_guess;
+  Residual ra = evaluate(qa, sa);
+  for (int k = 0; k < MAX_BRACKET_STEPS && !ra.valid; ++k) {
+    qa -= 0.5;
+    ra = evaluate(qa, sa);
+  }
+  if (!ra.valid) return false;
+  if (std::fabs(ra.value) < VOLUME_TOLERANCE) {
+    shot = sa;
+    q_guess = qa;
+    return true;
+  }
+
+  // secant steps from the warm start until the root is bracketed
+  double qb = qa + (ra.sign < 0 ? 0.05 : -0.05);
+  Residual rb = evaluate(qb, sb);
+  int k = 0;
+  while (rb.sign == ra.sign) {
+    if (++k > MAX_BRACKET_STEPS) return false;
+    if (rb.valid && std::fabs(rb.value) < VOLUME_TOLERANCE) {
+      shot = sb;
+      q_guess = qb;
+      return true;
+    }
+    double qc;
+    const double step = qb - qa;
+    if (rb.valid && ra.valid && rb.value != ra.value) {
+      qc = qb - rb.value * step / (rb.value - ra.value);
+      // limit the step: at least keep moving, at most a few previous steps
+      const double limit = std::max(3.0 * std::fabs(step), 0.05);
+      qc = std::min(qb + std::min(limit, 2.0), std::max(qb - std::min(limit, 2.0), qc));
+      if (std::fabs(qc - qb) < 1e-3 * std::fabs(step)) qc = qb + 0.5 * step;
+    } else {
+      qc = qb + 2.0 * step;
+    }
+    qa = qb;
+    ra = rb;
+    sa = sb;
+    qb = qc;
+    rb = evaluate(qb, sb);
+  }
+
+  // Illinois (modified regula falsi) on the bracket
+  double fa = ra.valid ? ra.value : 0.0, fb = rb.valid ? rb.value : 0.0;
+  bool va = ra.valid, vb = rb.valid;
+  for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
+    if (vb && std::fabs(fb) < VOLUME_TOLERANCE) {
+      shot = sb;
+      q_guess = qb;
+      return true;
+    }
+    if (va && std::fabs(fa) < VOLUME_TOLERANCE) {
+      shot = sa;
+      q_guess = qa;
+      return true;
+    }
+    const double lo = std::min(qa, qb), hi = std::max(qa, qb);
+    if (hi - lo < 1e-14 * (1.0 + std::fabs(qa))) {
+      // converged in q; accept if the volume is close (kink of V(q) otherwise)
+      const bool use_b = vb && (!va || std::fabs(fb) < std::fabs(fa));
+      if (use_b && std::fabs(fb) < 1e-9) {
+        shot = sb;
+        q_guess = qb;
+        return true;
+      }
+      if (!use_b && va && std::fabs(fa) < 1e-9) {
+        shot = sa;
+        q_guess = qa;
+        return true;
+      }
+      return false;
+    }
+    double qc = (va && vb && fa != fb) ? qb - fb * (qb - qa) / (fb - fa) : 0.5 * (qa + qb);
+    if (!(qc > lo && qc < hi)) qc = 0.5 * (qa + qb);
+    const Residual rc = evaluate(qc, sc);
+    const int sign_b = vb ? (fb < 0.0 ? -1 : 1) : rb.sign;
+    if (rc.sign != sign_b) {
+      qa = qb;
+      fa = fb;
+      va = vb;
+      sa = sb;
+    } else {
+      fa *= 0.5;
+    }
+    qb = qc;
+    fb = rc.value;
+    vb = rc.valid;
+    rb = rc;
+    sb = sc;
+  }
+  return false;
+}
+
+// dS/dyn along the constant-volume branch by central differences
+bool ConstantVolumeBranch::separation_slope(double yn, double &slope)
+{
+  Shot lo, hi;
+  const double dy = FOLD_DIFF_STEP * yn;
+  if (!at_neck(yn - dy, lo) || !at_neck(yn + dy, hi)) return false;
+  slope = (hi.separation - lo.separation) / (2.0 * dy);
+  return true;
+}
+
+bool ConstantVolumeBranch::find_rupture()
+{
+  double yn_scan[MAX_SCAN_POINTS], s_scan[MAX_SCAN_POINTS];
+  bool ok_scan[MAX_SCAN_POINTS];
+  const double length = std::cbrt(volume);
+  int n = 0, best = -1;
+  double yn = SCAN_START * length;
+  q_guess = 0.0;
+  for (; n < MAX_SCAN_POINTS && yn < MAX_NECK_RADIUS; ++n, yn *= SCAN_RATIO) {
+    Shot s;
+    yn_scan[n] = yn;
+    ok_scan[n] = at_neck(yn, s);
+    s_scan[n] = s.separation;
+    if (!ok_scan[n]) continue;
+    if (best < 0 || s_scan[n] > s_scan[best]) best = n;
+    // past the maximum and through contact: the scan has bracketed both points
+    if (best < n && s_scan[n] < 0.0) {
+      ++n;
+      break;
+    }
+  }
+  if (best <= 0 || best >= n - 1 || !ok_scan[best - 1] || !ok_scan[best + 1]) return false;
+  if (!(s_scan[n - 1] < 0.0) || !ok_scan[n - 2]) return false;
+  yn_below_contact = yn_scan[n - 2];
+  yn_above_contact = yn_scan[n - 1];
+
+  // rupture: zero of dS/dyn between the scan neighbours of the maximum (Illinois)
+  double a = yn_scan[best - 1], b = yn_scan[best + 1], fa, fb;
+  q_guess = 0.0;
+  if (!separation_slope(a, fa) || !separation_slope(b, fb)) return false;
+  if (!(fa > 0.0 && fb < 0.0)) return false;
+  double c = yn_scan[best];
+  for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
+    c = b - fb * (b - a) / (fb - fa);
+    if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
+    double fc;
+    if (!separation_slope(c, fc)) return false;
+    if ((fc < 0.0) != (fb < 0.0)) {
+      a = b;
+      fa = fb;
+    } else {
+      fa *= 0.5;
+    }
+    b = c;
+    fb = fc;
+    if (std::fabs(b - a) < 1e-9 * c || fc == 0.0) break;
+  }
+  yn_rupture = c;
+  return at_neck(yn_rupture, rupture);
+}
+
+bool ConstantVolumeBranch::find_contact()
+{
+  // S(yn) = 0 between the last two scan points (S >= 0 below, S < 0 above)
+  double a = yn_below_contact, b = yn_above_contact;
+  if (!(a > 0.0 && b > a)) return false;
+  Shot sa, sb, sc;
+  if (!at_neck(a, sa) || !at_neck(b, sb)) return false;
+  double fa = sa.separation, fb = sb.separation;
+  if (fa == 0.0) {
+    contact = sa;
+    yn_contact = a;
+    return true;
+  }
+  for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
+    double c = b - fb * (b - a) / (fb - fa);
+    if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
+    if (!at_neck(c, sc)) return false;
+    const double fc = sc.separation;
+    if ((fc < 0.0) != (fb < 0.0)) {
+      a = b;
+      fa = fb;
+    } else {
+      fa *= 0.5;
+    }
+    b = c;
+    fb = fc;
+    if (std::fabs(fc) < 1e-13 || std::fabs(b - a) < 1e-13 * c) {
+      if (fc < 0.0) {
+        // land on the contact side exactly: a slightly negative S is treated as contact
+        sc.separation = 0.0;
+      }
+      contact = sc;
+      yn_contact = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double yn_lo, double yn_hi)
+{
+  // S(yn) - S is positive at yn_lo (towards rupture) and negative at yn_hi (towards contact)
+  double a = yn_lo, b = yn_hi;
+  Shot sa, sb, sc;
+  if (!at_neck(a, sa) || !at_neck(b, sb)) return false;
+  double fa = sa.separation - separation, fb = sb.separation - separation;
+  if (fa == 0.0) {
+    shot = sa;
+    return true;
+  }
+  if (fb == 0.0) {
+    shot = sb;
+    return true;
+  }
+  if ((fa < 0.0) == (fb < 0.0)) return false;
+  for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
+    double c = b - fb * (b - a) / (fb - fa);
+    if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
+    if (!at_neck(c, sc)) return false;
+    const double fc = sc.separation - separation;
+    if ((fc < 0.0) != (fb < 0.0)) {
+      a = b;
+      fa = fb;
+    } else {
+      fa *= 0.5;
+    }
+    b = c;
+    fb = fc;
+    if (std::fabs(fc) < 1e-12 * (separation + yn_hi) || std::fabs(b - a) < 1e-13 * c) {
+      shot = sc;
+      return true;
+    }
+  }
+  return false;
+}
+
+YoungLaplaceState make_state(const Shot &shot, double volume)
+{
+  YoungLaplaceState st;
+  st.status = BridgeStatus::OK;
+  st.volume = volume;
+  st.separation = std::max(0.0, shot.separation);
+  st.force = shot.force;
+  st.pressure = shot.kappa;
+  st.neck_radius = shot.yn;
+  st.beta_i = shot.beta_i;
+  st.beta_j = shot.beta_j;
+  st.neck_fraction_i = shot.volume_i / shot.volume;
+  st.force_mismatch = shot.mismatch;
+  return st;
+}
+
+void check_volume(double volume)
+{
+  if (!(volume > 0.0) || !std::isfinite(volume))
+    throw std::invalid_argument("liquid bridge volume must be finite and > 0, got " +
+                                std::to_string(volume));
+}
+
+void check_radius(const char *name, double radius)
+{
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " +
+                                std::to_string(radius));
+}
+
+void check_angle(const char *name, double theta)
+{
+  if (!(theta >= 0.0 && theta < PI))
+    throw std::invalid_argument(std::string(name) +
+                                " must be in [0, pi) rad = [0, 180) degrees, got " +
+                                std::to_string(theta) + " rad");
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+const char *GranularLiquid::bridge_status_name(BridgeStatus status)
+{
+  switch (status) {
+    case BridgeStatus::OK:
+      return "ok";
+    case BridgeStatus::RUPTURED:
+      return "ruptured";
+    case BridgeStatus::NO_SOLUTION:
+      return "no solution";
+  }
+  return "unknown";
+}
+
+/* ---------------------------------------------------------------------- */
+
+YoungLaplaceBridge::YoungLaplaceBridge(double radius_i, double radius_j, double theta_i,
+                                       double theta_j) :
+    plane(false), radius(radius_i), ratio_j(0.0), angle_i(theta_i), angle_j(theta_j)
+{
+  check_radius("radius_i", radius_i);
+  check_radius("radius_j", radius_j);
+  check_angle("theta_i", theta_i);
+  check_angle("theta_j", theta_j);
+  ratio_j = radius_j / radius_i;
+}
+
+YoungLaplaceBridge::YoungLaplaceBridge(bool plane_in, double radius_in, double ratio_in,
+                                       double theta_i, double theta_j) :
+    plane(plane_in), radius(radius_in), ratio_j(ratio_in), angle_i(theta_i), angle_j(theta_j)
+{
+}
+
+YoungLaplaceBridge YoungLaplaceBridge::sphere_plane(double radius, double theta_sphere,
+                                                    double theta_plane)
+{
+  check_radius("radius", radius);
+  check_angle("theta_sphere", theta_sphere);
+  check_angle("theta_plane", theta_plane);
+  return YoungLaplaceBridge(true, radius, 0.0, theta_sphere, theta_plane);
+}
+
+YoungLaplaceBridge YoungLaplaceBridge::swapped() const
+{
+  if (plane) throw std::invalid_argument("a sphere-plane bridge cannot be swapped");
+  return YoungLaplaceBridge(false, radius * ratio_j, 1.0 / ratio_j, angle_j, angle_i);
+}
+
+double YoungLaplaceBridge::contact_limit_reduced() const
+{
+  const double cos_sum = std::cos(angle_i) + std::cos(angle_j);
+  if (plane) return 2.0 * cos_sum;
+  return 2.0 * ratio_j / (1.0 + ratio_j) * cos_sum;
+}
+
+/* ---------------------------------------------------------------------- */
+
+YoungLaplaceRupture YoungLaplaceBridge::rupture_reduced(double volume) const
+{
+  check_volume(volume);
+  YoungLaplaceRupture out;
+  ConstantVolumeBranch branch(Params{plane, ratio_j, angle_i, angle_j}, volume);
+  if (!branch.find_rupture()) return out;
+  out.status = BridgeStatus::OK;
+  out.separation = branch.rupture.separation;
+  out.state = make_state(branch.rupture, volume);
+  return out;
+}
+
+YoungLaplaceState YoungLaplaceBridge::solve_reduced(double volume, double separation) const
+{
+  check_volume(volume);
+  if (!std::isfinite(separation))
+    throw std::invalid_argument("liquid bridge separation must be finite");
+  separation = std::max(0.0, separation);
+  YoungLaplaceState st;
+  st.volume = volume;
+  st.separation = separation;
+  ConstantVolumeBranch branch(Params{plane, ratio_j, angle_i, angle_j}, volume);
+  if (!branch.find_rupture()) return st;
+  if (separation >= branch.rupture.separation) {
+    st.status = BridgeStatus::RUPTURED;
+    return st;
+  }
+  if (!branch.find_contact()) return st;
+  if (separation == 0.0) return make_state(branch.contact, volume);
+  Shot shot;
+  if (!branch.at_separation(separation, shot, branch.yn_rupture, branch.yn_contact)) return st;
+  return make_state(shot, volume);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double YoungLaplaceBridge::force(double volume, double separation, double gamma,
+                                 BridgeStatus *status) const
+{
+  if (!(gamma > 0.0) || !std::isfinite(gamma))
+    throw std::invalid_argument("surface tension gamma must be finite and > 0, got " +
+                                std::to_string(gamma));
+  check_volume(volume);
+  const YoungLaplaceState st =
+      solve_reduced(volume / (radius * radius * radius), separation / radius);
+  if (status) *status = st.status;
+  if (st.status != BridgeStatus::OK) return 0.0;
+  return st.force * PI * radius * gamma;
+}
+
+double YoungLaplaceBridge::rupture_distance(double volume, BridgeStatus *status) const
+{
+  check_volume(volume);
+  const YoungLaplaceRupture rup = rupture_reduced(volume / (radius * radius * radius));
+  if (status) *status = rup.status;
+  if (rup.status != BridgeStatus::OK) return 0.0;
+  return rup.separation * radius;
+}
+
+double YoungLaplaceBridge::neck_fraction_i(double volume, BridgeStatus *status) const
+{
+  check_volume(volume);
+  const YoungLaplaceRupture rup = rupture_reduced(volume / (radius * radius * radius));
+  if (status) *status = rup.status;
+  if (rup.status != BridgeStatus::OK) return -1.0;
+  return rup.state.neck_fraction_i;
+}

@@ -347,6 +347,12 @@ TEST(WillettLaw, NumericFitSanity)
   EXPECT_NEAR(2.0 * willett_numeric_fplus(0.0, 1e-3, 0.0), 1.8723, 0.03 * 1.8723);
   EXPECT_NEAR(2.0 * willett_numeric_fplus(0.0, 1e-2, 20 * DEG), 1.6377, 0.03 * 1.6377);
   EXPECT_NEAR(2.0 * willett_numeric_fplus(0.0, 1e-2, 40 * DEG), 1.2717, 0.03 * 1.2717);
+  // every exact contact value of the grid (theta <= 40 deg, 1e-4 <= V* <= 5e-2) within 3 %
+  for (const GridRow &r : read_force_grid())
+    if (r.mode == 0 && r.ok && r.s_star == 0.0)
+      EXPECT_NEAR(2.0 * willett_numeric_fplus(0.0, r.v_star, r.theta_deg * DEG) / r.fstar, 1.0,
+                  0.03)
+          << r.theta_deg << " " << r.v_star;
   // continuous at S -> 0
   EXPECT_NEAR(willett_numeric_fplus(1e-12, 1e-3, 0.3), willett_numeric_fplus(0.0, 1e-3, 0.3), 1e-6);
 }

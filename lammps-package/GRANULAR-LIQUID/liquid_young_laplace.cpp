@@ -18,7 +18,7 @@ constexpr double PI = 3.14159265358979323846;
 constexpr double HALF_PI = 0.5 * PI;
 
 // local error tolerance of the Dormand-Prince integrator (per unit neck radius)
-constexpr double ODE_TOLERANCE = 1e-11;
+constexpr double ODE_TOLERANCE = 1e-10;
 constexpr int MAX_ODE_STEPS = 20000;
 // meridians longer than this (in Ri) are not pendular bridges
 constexpr double MAX_ARC_LENGTH = 40.0;
@@ -35,8 +35,6 @@ constexpr double SCAN_START = 0.07;
 constexpr double SCAN_RATIO = 1.3;
 constexpr int MAX_SCAN_POINTS = 48;
 constexpr double MAX_NECK_RADIUS = 3.0;
-// relative step of the central difference dS/dyn used to pin down the rupture point
-constexpr double FOLD_DIFF_STEP = 1e-4;
 
 struct Params {
   bool plane;
@@ -145,6 +143,7 @@ bool integrate_side(const Params &p, double yn, double kappa, double dir, Contac
   double h = 0.05 / curvature;
   double sigma = 0.0;
   int pending = n;
+  int psi_sign_changes = 0;
   const double w_scale = yn * yn * yn;
 
   for (int step = 0; step < MAX_ODE_STEPS && pending > 0; ++step) {
@@ -200,6 +199,8 @@ bool integrate_side(const Params &p, double yn, double kappa, double dir, Contac
       --pending;
     }
 
+    // a bulge and a second neck without contact: a periodic unduloid that never meets the solid
+    if (step > 0 && (z5[2] < 0.0) != (z[2] < 0.0) && ++psi_sign_changes >= 2) return false;
     for (int m = 0; m < 4; ++m) {
       z[m] = z5[m];
       k1[m] = k7[m];
@@ -331,10 +332,10 @@ class ConstantVolumeBranch {
   double q_guess;
   Shot rupture, contact;
   double yn_rupture = 0.0, yn_contact = 0.0;
+  bool rupture_at_branch_end = false;
 
  private:
   double yn_below_contact = 0.0, yn_above_contact = 0.0;    // bracket of S = 0 from the scan
-  bool separation_slope(double yn, double &slope);
 };
 
 struct Residual {
@@ -448,16 +449,6 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
   return false;
 }
 
-// dS/dyn along the constant-volume branch by central differences
-bool ConstantVolumeBranch::separation_slope(double yn, double &slope)
-{
-  Shot lo, hi;
-  const double dy = FOLD_DIFF_STEP * yn;
-  if (!at_neck(yn - dy, lo) || !at_neck(yn + dy, hi)) return false;
-  slope = (hi.separation - lo.separation) / (2.0 * dy);
-  return true;
-}
-
 bool ConstantVolumeBranch::find_rupture()
 {
   double yn_scan[MAX_SCAN_POINTS], s_scan[MAX_SCAN_POINTS];
@@ -479,34 +470,107 @@ bool ConstantVolumeBranch::find_rupture()
       break;
     }
   }
-  if (best <= 0 || best >= n - 1 || !ok_scan[best - 1] || !ok_scan[best + 1]) return false;
+  if (best < 0 || best >= n - 1 || !ok_scan[best + 1]) return false;
   if (!(s_scan[n - 1] < 0.0) || !ok_scan[n - 2]) return false;
   yn_below_contact = yn_scan[n - 2];
   yn_above_contact = yn_scan[n - 1];
 
-  // rupture: zero of dS/dyn between the scan neighbours of the maximum (Illinois)
-  double a = yn_scan[best - 1], b = yn_scan[best + 1], fa, fb;
-  q_guess = 0.0;
-  if (!separation_slope(a, fa) || !separation_slope(b, fb)) return false;
-  if (!(fa > 0.0 && fb < 0.0)) return false;
-  double c = yn_scan[best];
-  for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
-    c = b - fb * (b - a) / (fb - fa);
-    if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
-    double fc;
-    if (!separation_slope(c, fc)) return false;
-    if ((fc < 0.0) != (fb < 0.0)) {
-      a = b;
-      fa = fb;
+  // bracket a < b < c with S(b) above both ends; on the pinched side the constant-volume
+  // branch ends where the contact line on the less wetted body ceases to exist, which can
+  // lie between two scan points: close in on it by bisection
+  double a = best > 0 ? yn_scan[best - 1] : 0.5 * yn_scan[0];
+  double b = yn_scan[best], c = yn_scan[best + 1];
+  double s_b = s_scan[best];
+  bool a_valid = best > 0 && ok_scan[best - 1];
+  for (int it = 0; !a_valid && it < 40; ++it) {
+    const double m = 0.5 * (a + b);
+    Shot sm;
+    if (!at_neck(m, sm)) {
+      a = m;
+    } else if (sm.separation < s_b) {
+      a = m;
+      a_valid = true;
     } else {
-      fa *= 0.5;
+      c = b;
+      b = m;
+      s_b = sm.separation;
     }
-    b = c;
-    fb = fc;
-    if (std::fabs(b - a) < 1e-9 * c || fc == 0.0) break;
   }
-  yn_rupture = c;
-  return at_neck(yn_rupture, rupture);
+  if (!a_valid) return false;    // S still rising where the branch ends: no fold found
+
+  // Brent's minimisation of -S(yn) on [a, c]
+  static constexpr double GOLDEN = 0.3819660112501051;
+  static constexpr double FOLD_TOLERANCE = 1e-7;
+  auto minus_separation = [&](double yn) {
+    Shot s;
+    if (!at_neck(yn, s)) return 1e3;
+    return -s.separation;
+  };
+  double x = b, w = b, v = b;
+  double fx = -s_b, fw = fx, fv = fx;
+  double d = 0.0, e = 0.0;
+  for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
+    const double xm = 0.5 * (a + c);
+    const double tol1 = FOLD_TOLERANCE * std::fabs(x) + 1e-300;
+    const double tol2 = 2.0 * tol1;
+    if (std::fabs(x - xm) <= tol2 - 0.5 * (c - a)) break;
+    bool golden = true;
+    if (std::fabs(e) > tol1) {
+      double r = (x - w) * (fx - fv);
+      double q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::fabs(q);
+      const double e_old = e;
+      e = d;
+      if (std::fabs(p) < std::fabs(0.5 * q * e_old) && p > q * (a - x) && p < q * (c - x)) {
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || c - u < tol2) d = (xm >= x) ? tol1 : -tol1;
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = (x >= xm) ? a - x : c - x;
+      d = GOLDEN * e;
+    }
+    const double u = (std::fabs(d) >= tol1) ? x + d : x + (d >= 0.0 ? tol1 : -tol1);
+    const double fu = minus_separation(u);
+    if (fu <= fx) {
+      if (u >= x)
+        a = x;
+      else
+        c = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = fu;
+    } else {
+      if (u < x)
+        a = u;
+      else
+        c = u;
+      if (fu <= fw || w == x) {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u;
+        fv = fu;
+      }
+    }
+  }
+  yn_rupture = x;
+  if (!at_neck(yn_rupture, rupture)) return false;
+  // maximum on the edge of the computable branch: S_c is then a lower bound
+  Shot probe;
+  rupture_at_branch_end = !at_neck(yn_rupture * (1.0 - 1e-4), probe);
+  if (!at_neck(yn_rupture, rupture)) return false;
+  return true;
 }
 
 bool ConstantVolumeBranch::find_contact()
@@ -691,6 +755,7 @@ YoungLaplaceRupture YoungLaplaceBridge::rupture_reduced(double volume) const
   if (!branch.find_rupture()) return out;
   out.status = BridgeStatus::OK;
   out.separation = branch.rupture.separation;
+  out.at_branch_end = branch.rupture_at_branch_end;
   out.state = make_state(branch.rupture, volume);
   return out;
 }

@@ -16,3 +16,10 @@ if(GRANLIQ_WITH_LAMMPS)
   add_subdirectory(lammps)
   add_subdirectory(python)
 endif()
+
+if(GRANLIQ_WITH_LAMMPS)
+  add_test(NAME hook_configure
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hook/check_hook.sh ${GRANLIQ_LAMMPS_DIR}
+                   ${PROJECT_SOURCE_DIR}/lammps-package/cmake/GranularLiquid.cmake)
+  set_tests_properties(hook_configure PROPERTIES LABELS "build")
+endif()

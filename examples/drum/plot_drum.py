@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""Plots the drum example's history (fix ave/time output): kinetic energy, liquid budget and
+the additive's loading and wetted fraction. Usage: plot_drum.py HISTORY_FILE OUTPUT_PNG"""
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_history(path):
+    columns = None
+    rows = []
+    with open(path) as handle:
+        for line in handle:
+            if line.startswith("# TimeStep"):
+                columns = line[2:].split()
+            elif line.strip() and not line.startswith("#"):
+                rows.append([float(word) for word in line.split()])
+    if columns is None or not rows:
+        raise SystemExit("no data in %s" % path)
+    return {name: [row[i] for row in rows] for i, name in enumerate(columns)}
+
+
+def main():
+    history = read_history(sys.argv[1])
+    time = history["v_time"]
+    liquid = history["c_liqsum"]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    axes[0].plot(time, history["v_ke"], color="black")
+    axes[0].set_xlabel("time [s]")
+    axes[0].set_ylabel("kinetic energy [J]")
+    axes[0].set_yscale("log")
+    axes[0].set_title("filling, then rotation")
+    drift = [(v - liquid[0]) / liquid[0] for v in liquid]
+    axes[1].plot(time, drift, color="tab:blue")
+    axes[1].set_xlabel("time [s]")
+    axes[1].set_ylabel("relative change of total liquid")
+    axes[1].set_title("liquid budget (%.4g m$^3$)" % liquid[0])
+    axes[1].ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
+    axes[2].plot(time, [100 * v for v in history["c_load_add"]], label="loading $X_{w,j}$ [%]")
+    axes[2].plot(time, [100 * v for v in history["c_wet_add"]], label="wetted points $a_j$ [%]")
+    axes[2].set_xlabel("time [s]")
+    axes[2].set_ylabel("additive [%]")
+    axes[2].set_title("additive (initially dry)")
+    axes[2].legend()
+    fig.tight_layout()
+    fig.savefig(sys.argv[2], dpi=110)
+
+
+if __name__ == "__main__":
+    main()

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace GranularLiquid;
 
@@ -780,6 +781,53 @@ YoungLaplaceState YoungLaplaceBridge::solve_reduced(double volume, double separa
   Shot shot;
   if (!branch.at_separation(separation, shot, branch.yn_rupture, branch.yn_contact)) return st;
   return make_state(shot, volume);
+}
+
+YoungLaplaceRupture YoungLaplaceBridge::solve_branch_reduced(double volume, int npoints,
+                                                             const double *fractions,
+                                                             YoungLaplaceState *states) const
+{
+  check_volume(volume);
+  YoungLaplaceRupture out;
+  for (int k = 0; k < npoints; ++k) {
+    if (!(fractions[k] >= 0.0 && fractions[k] <= 1.0))
+      throw std::invalid_argument("branch separation fractions must be in [0, 1], got " +
+                                  std::to_string(fractions[k]));
+    states[k] = YoungLaplaceState();
+    states[k].volume = volume;
+  }
+  ConstantVolumeBranch branch(Params{plane, ratio_j, angle_i, angle_j}, volume);
+  if (!branch.find_rupture() || !branch.find_contact()) return out;
+  const double sc = branch.rupture.separation;
+  out.separation = sc;
+  out.at_branch_end = branch.rupture_at_branch_end;
+  out.state = make_state(branch.rupture, volume);
+  out.status = BridgeStatus::OK;
+
+  // walk from rupture towards contact so that each search starts from the previous neck
+  std::vector<int> order(npoints);
+  for (int k = 0; k < npoints; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [fractions](int a, int b) { return fractions[a] > fractions[b]; });
+  double yn_done = branch.yn_rupture;
+  for (const int k : order) {
+    const double f = fractions[k];
+    if (f == 1.0) {
+      states[k] = out.state;
+    } else if (f == 0.0) {
+      states[k] = make_state(branch.contact, volume);
+    } else {
+      Shot shot;
+      if (branch.at_separation(f * sc, shot, yn_done, branch.yn_contact)) {
+        states[k] = make_state(shot, volume);
+        yn_done = shot.yn;
+      } else {
+        states[k].separation = f * sc;
+        out.status = BridgeStatus::NO_SOLUTION;
+      }
+    }
+  }
+  return out;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -70,6 +70,12 @@ class YoungLaplaceBridge {
   YoungLaplaceState solve_reduced(double volume, double separation) const;
   YoungLaplaceRupture rupture_reduced(double volume) const;
 
+  // several points of one constant-volume branch (one rupture search for all of them):
+  // states[k] at S = fractions[k] * S_c(V), fractions in [0, 1], any order; returns the
+  // rupture point (status NO_SOLUTION if any point failed; failed states say so)
+  YoungLaplaceRupture solve_branch_reduced(double volume, int npoints, const double *fractions,
+                                           YoungLaplaceState *states) const;
+
   // dimensional wrappers (lengths in the unit of the radii, gamma in force/length)
   // capillary force (attractive > 0); 0 with status RUPTURED for S >= S_c
   double force(double volume, double separation, double gamma, BridgeStatus *status = nullptr) const;

@@ -91,8 +91,8 @@ BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, do
   fraction.resize(nvol);
   std::vector<double> fractions(nsep);
   for (int m = 0; m < nsep; ++m) {
-    const double u = static_cast<double>(m) / (nsep - 1);
-    fractions[m] = (m == nsep - 1) ? 0.0 : 1.0 - u * u;
+    const double w = static_cast<double>(m) / (nsep - 1);
+    fractions[m] = (m == 0) ? 0.0 : (m == nsep - 1) ? 1.0 : 0.5 * (1.0 - std::cos(PI * w));
   }
   std::vector<YoungLaplaceState> states(nsep);
 
@@ -160,7 +160,7 @@ TableStatus BridgeTable::force_reduced(double volume, double separation, double 
   if (range == TableStatus::VOLUME_ABOVE_RANGE || !(sc > 0.0)) return range;
   if (separation >= sc) return TableStatus::RUPTURED;
   const double s = (separation > 0.0) ? separation / sc : 0.0;
-  const double tu = std::sqrt(1.0 - s) * (nsep - 1);
+  const double tu = std::acos(1.0 - 2.0 * s) * (nsep - 1) / PI;
   double tv = (std::log(volume) - log_vmin) / dlog_v;
   if (tv < 0.0) tv = 0.0;    // small volumes: the force at fixed S/S_c of the first node
 

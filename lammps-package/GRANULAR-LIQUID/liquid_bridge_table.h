@@ -7,10 +7,11 @@
 // a plane), built once at set-up with YoungLaplaceBridge and interpolated at run time.
 //
 // Layout (reduced units, see liquid_young_laplace.h): nvolumes nodes uniform in ln(V/Ri^3) on
-// [volume_min, volume_max]; at each volume nseparations nodes uniform in u = sqrt(1 - S/S_c(V))
-// (u = 0 at rupture, u = 1 at contact; the force has a square-root behaviour near rupture,
-// which is linear in u). Stored: ln F(V, u), ln S_c(V), neck fraction_i(V). Lookups are
-// tensor-product cubic (4-point Lagrange) interpolation: O(1), no allocation.
+// [volume_min, volume_max]; at each volume nseparations nodes uniform in w, S/S_c(V) =
+// (1 - cos(pi w)) / 2 (w = 0 at contact, w = 1 at rupture): nodes cluster at both ends, where
+// the force varies fastest; F ~ F_c + a sqrt(1 - S/S_c) near rupture is smooth in w. Stored:
+// ln F(V, w), ln S_c(V), neck fraction_i(V). Lookups are tensor-product cubic (4-point
+// Lagrange) interpolation: O(1), no allocation.
 //
 // Out of range: V below volume_min returns VOLUME_BELOW_RANGE with the small-volume scaling
 // S_c(V) = S_c(Vmin) (V/Vmin)^(1/3) and F(V, S/S_c) = F(Vmin, S/S_c), fraction(Vmin);
@@ -76,7 +77,7 @@ class BridgeTable {
   double length, length3, force_unit;    // Ri, Ri^3, pi Ri gamma
   double build_time, mismatch;
   int branch_end_count;
-  std::vector<double> log_force;     // [ivol * nsep + iu]
+  std::vector<double> log_force;     // [ivol * nsep + iw]
   std::vector<double> log_rupture;   // [ivol]
   std::vector<double> fraction;      // [ivol]
 

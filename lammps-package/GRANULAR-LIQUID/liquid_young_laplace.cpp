@@ -463,6 +463,25 @@ bool ConstantVolumeBranch::find_rupture()
     yn_scan[n] = yn;
     ok_scan[n] = at_neck(yn, s);
     s_scan[n] = s.separation;
+    if (!ok_scan[n] && best >= 0 && best < n - 1 && ok_scan[n - 1]) {
+      // the branch stops between two scan points on the contact side: close in on S = 0
+      double lo = yn_scan[n - 1], hi = yn;
+      for (int it = 0; it < 40; ++it) {
+        const double m = 0.5 * (lo + hi);
+        Shot sm;
+        if (!at_neck(m, sm)) {
+          hi = m;
+        } else if (sm.separation >= 0.0) {
+          lo = m;
+        } else {
+          yn_scan[n] = m;
+          s_scan[n] = sm.separation;
+          ok_scan[n] = true;
+          yn_scan[n - 1] = lo;
+          break;
+        }
+      }
+    }
     if (!ok_scan[n]) continue;
     if (best < 0 || s_scan[n] > s_scan[best]) best = n;
     // past the maximum and through contact: the scan has bracketed both points
@@ -618,7 +637,22 @@ bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double y
   // S(yn) - S is positive at yn_lo (towards rupture) and negative at yn_hi (towards contact)
   double a = yn_lo, b = yn_hi;
   Shot sa, sb, sc;
-  if (!at_neck(a, sa) || !at_neck(b, sb)) return false;
+  if (a == yn_rupture) {
+    sa = rupture;    // may sit on the very edge of the branch: do not solve it again
+  } else {
+    // close to the edge of the branch the inner solve can miss: step towards contact
+    bool ok = at_neck(a, sa);
+    for (int k = 0; !ok && k < 20; ++k) {
+      a = yn_lo + (yn_hi - yn_lo) * 1e-6 * std::pow(2.0, k);
+      ok = at_neck(a, sa);
+    }
+    if (!ok) return false;
+  }
+  if (b == yn_contact) {
+    sb = contact;
+  } else if (!at_neck(b, sb)) {
+    return false;
+  }
   double fa = sa.separation - separation, fb = sb.separation - separation;
   if (fa == 0.0) {
     shot = sa;

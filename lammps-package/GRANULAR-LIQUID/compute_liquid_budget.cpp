@@ -1,0 +1,143 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+#include "compute_liquid_budget.h"
+
+#include "atom.h"
+#include "atom_vec_sphere_liquid.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "liquid_holder.h"
+#include "memory.h"
+#include "modify.h"
+#include "pair.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+enum { PARTICLES, BRIDGES, WALLS, TOTAL, NBUDGET };
+
+/* ---------------------------------------------------------------------- */
+
+std::vector<ComputeLiquidBudget::Holder> ComputeLiquidBudget::find_holders(LAMMPS *lmp)
+{
+  std::vector<Holder> found;
+  if (lmp->force->pair) {
+    auto *holder = dynamic_cast<LiquidHolder *>(lmp->force->pair);
+    if (holder) found.push_back({std::string("pair ") + lmp->force->pair_style, holder, true});
+  }
+  for (auto *fix : lmp->modify->get_fix_list()) {
+    auto *holder = dynamic_cast<LiquidHolder *>(fix);
+    if (holder) found.push_back({std::string("fix ") + fix->id, holder, false});
+  }
+  return found;
+}
+
+/* ----------------------------------------------------------------------
+   compute ID group-ID liquid/budget
+------------------------------------------------------------------------- */
+
+ComputeLiquidBudget::ComputeLiquidBudget(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), budget(nullptr), per_holder(nullptr), nholders_alloc(0)
+{
+  AtomVecSphereLiquid::require(lmp, "compute liquid/budget");
+  if (narg > 3) error->all(FLERR, 3, "compute liquid/budget: unknown keyword {}", arg[3]);
+
+  vector_flag = 1;
+  size_vector = NBUDGET;
+  extvector = 1;    // liquid volumes add up over the system
+  array_flag = 1;
+  size_array_cols = 1;
+  size_array_rows = 0;
+  size_array_rows_variable = 1;    // fixes that hold liquid may come and go between runs
+  extarray = 1;
+
+  budget = new double[NBUDGET];
+  for (int k = 0; k < NBUDGET; ++k) budget[k] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeLiquidBudget::~ComputeLiquidBudget()
+{
+  delete[] budget;
+  memory->destroy(per_holder);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeLiquidBudget::init()
+{
+  AtomVecSphereLiquid::require(lmp, "compute liquid/budget");
+  update_holders();
+  if (comm->me == 0) {
+    std::string names;
+    for (const auto &h : holders) names += " [" + h.name + "]";
+    if (names.empty()) names = " none";
+    utils::logmesg(lmp, "compute liquid/budget {}: styles holding liquid:{}\n", id, names);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeLiquidBudget::update_holders()
+{
+  holders = find_holders(lmp);
+  const int nholders = static_cast<int>(holders.size());
+  if (nholders > nholders_alloc) {
+    memory->destroy(per_holder);
+    nholders_alloc = nholders;
+    memory->create(per_holder, nholders_alloc, 1, "liquid/budget:per_holder");
+  }
+  size_array_rows = nholders;
+  array = per_holder;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeLiquidBudget::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  auto *avec = AtomVecSphereLiquid::require(lmp, "compute liquid/budget");
+  const int npoints = avec->get_npoints();
+  double **liquid = avec->get_liquid();
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  double on_particles = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < npoints; ++k) on_particles += liquid[i][k];
+  }
+  MPI_Allreduce(&on_particles, &budget[PARTICLES], 1, MPI_DOUBLE, MPI_SUM, world);
+
+  // liquid_held() is collective: every rank walks the same list in the same order
+  budget[BRIDGES] = budget[WALLS] = 0.0;
+  for (std::size_t h = 0; h < holders.size(); ++h) {
+    const double held = holders[h].holder->liquid_held();
+    if (static_cast<int>(h) < nholders_alloc) per_holder[h][0] = held;
+    if (holders[h].is_pair)
+      budget[BRIDGES] += held;
+    else
+      budget[WALLS] += held;
+  }
+  budget[TOTAL] = budget[PARTICLES] + budget[BRIDGES] + budget[WALLS];
+  vector = budget;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeLiquidBudget::compute_array()
+{
+  invoked_array = update->ntimestep;
+  // the per-holder values come with the budget; recompute both so they belong together
+  compute_vector();
+}

@@ -159,10 +159,16 @@ TableStatus BridgeTable::force_reduced(double volume, double separation, double 
   const TableStatus range = rupture_distance_reduced(volume, sc);
   if (range == TableStatus::VOLUME_ABOVE_RANGE || !(sc > 0.0)) return range;
   if (separation >= sc) return TableStatus::RUPTURED;
-  const double s = (separation > 0.0) ? separation / sc : 0.0;
-  const double tu = std::acos(1.0 - 2.0 * s) * (nsep - 1) / PI;
+  double s = (separation > 0.0) ? separation / sc : 0.0;
   double tv = (std::log(volume) - log_vmin) / dlog_v;
-  if (tv < 0.0) tv = 0.0;    // small volumes: the force at fixed S/S_c of the first node
+  if (tv < 0.0) {
+    // small volumes: near contact the force depends on S sqrt(R/V) (Derjaguin regime), so
+    // evaluate the first node at S sqrt(Vmin/V), capped at its rupture point
+    tv = 0.0;
+    const double sc_min = std::exp(log_rupture[0]);
+    s = std::min(1.0, std::max(0.0, separation) * std::sqrt(vmin_reduced / volume) / sc_min);
+  }
+  const double tu = std::acos(1.0 - 2.0 * s) * (nsep - 1) / PI;
 
   int iv, iu;
   double wv[4], wu[4];

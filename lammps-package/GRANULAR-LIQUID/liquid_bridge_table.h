@@ -13,8 +13,9 @@
 // ln F(V, w), ln S_c(V), neck fraction_i(V). Lookups are tensor-product cubic (4-point
 // Lagrange) interpolation: O(1), no allocation.
 //
-// Out of range: V below volume_min returns VOLUME_BELOW_RANGE with the small-volume scaling
-// S_c(V) = S_c(Vmin) (V/Vmin)^(1/3) and F(V, S/S_c) = F(Vmin, S/S_c), fraction(Vmin);
+// Out of range: V below volume_min returns VOLUME_BELOW_RANGE with the small-volume scalings
+// S_c(V) = S_c(Vmin) (V/Vmin)^(1/3), F(V, S) = F(Vmin, min(S sqrt(Vmin/V), S_c(Vmin))) and
+// fraction(Vmin): an estimate (about 5 % near contact, tens of % near rupture for V = Vmin/8);
 // V above volume_max returns VOLUME_ABOVE_RANGE with force 0 (the caller must stop with an
 // error); S >= S_c returns RUPTURED with force 0; S <= 0 is evaluated at contact.
 

@@ -41,6 +41,9 @@ struct Params {
   bool plane;
   double r;       // Rj / Ri
   double thi, thj;
+  // contact-function roots to pass over before the contact on body i / j (0 or 1): beyond a
+  // tangency of the contact condition the constant-volume branch continues on the second root
+  int skip_i = 0, skip_j = 0;
 };
 
 /* ----------------------------------------------------------------------
@@ -131,6 +134,7 @@ struct Contact {
   bool found;
   double sigma;     // arc length from the neck
   double z[4];
+  int skip = 0;     // roots still to pass over
 };
 
 // integrate from the neck (x = 0, y = yn, psi = 0) in direction dir until every contact in
@@ -169,6 +173,12 @@ bool integrate_side(const Params &p, double yn, double kappa, double dir, Contac
       const double g_end = contact_function(p, ct.body, z5);
       const bool crossed = (ct.g_neck < 0.0) ? (g_end >= 0.0) : (g_end < 0.0);
       if (!crossed) continue;
+      if (ct.skip > 0) {
+        // pass this root: the next one is a crossing back to the sign at the neck
+        --ct.skip;
+        ct.g_neck = -ct.g_neck;
+        continue;
+      }
       // root of g on [0, h]: Newton on the step length, safeguarded by bisection
       double ta = 0.0, ga = g_start, tb = h;
       double t = (ga != g_end) ? h * ga / (ga - g_end) : 0.5 * h;
@@ -245,8 +255,11 @@ Shot shoot(const Params &p, double yn, double kappa)
   shot.yn = yn;
   shot.kappa = kappa;
   const double z0[4] = {0.0, yn, 0.0, 0.0};
-  Contact ci{0, contact_function(p, 0, z0), false, 0.0, {0, 0, 0, 0}};
-  Contact cj{1, contact_function(p, 1, z0), false, 0.0, {0, 0, 0, 0}};
+  Contact ci{0, contact_function(p, 0, z0), false, 0.0, {0, 0, 0, 0}, p.skip_i};
+  Contact cj{1, contact_function(p, 1, z0), false, 0.0, {0, 0, 0, 0}, p.skip_j};
+  // a zero at the neck counts as the positive side (see the side assignment below)
+  if (ci.g_neck == 0.0) ci.g_neck = 1.0;
+  if (cj.g_neck == 0.0) cj.g_neck = 1.0;
   const bool i_behind = ci.g_neck < 0.0;    // contact i at s < 0 (the usual case)
   const bool j_ahead = cj.g_neck < 0.0;     // contact j at s > 0 (the usual case)
   if (!i_behind && !j_ahead) return shot;
@@ -328,15 +341,30 @@ class ConstantVolumeBranch {
   // stable profile at 0 < S < S_c; yn_lo / yn_hi narrow the search (from a previous node)
   bool at_separation(double separation, Shot &shot, double yn_lo, double yn_hi);
 
-  const Params p;
+  Params p;
   const double volume;
   double q_guess;
   Shot rupture, contact;
   double yn_rupture = 0.0, yn_contact = 0.0;
   bool rupture_at_branch_end = false;
+  double yn_branch_start = 0.0;    // continued branch: its end towards contact
+
+  bool continue_rupture(double yn_end, double s_end, double q_end);
 
  private:
   double yn_below_contact = 0.0, yn_above_contact = 0.0;    // bracket of S = 0 from the scan
+  double maximise_separation(double a, double b, double c, double s_b);
+  Shot best_shot;    // highest S seen by maximise_separation
+  // the profile at the maximum; near the edge of the branch a fresh inner solve can miss
+  bool take_maximum(double yn)
+  {
+    yn_rupture = yn;
+    if (at_neck(yn, rupture)) return true;
+    if (!best_shot.ok) return false;
+    rupture = best_shot;
+    yn_rupture = best_shot.yn;
+    return true;
+  }
 };
 
 struct Residual {
@@ -348,10 +376,12 @@ struct Residual {
 bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
 {
   const double log_target = std::log(volume);
+  const int failure_sign = (p.skip_i || p.skip_j) ? -1 : 1;
   auto evaluate = [&](double q, Shot &s) {
     s = shoot(p, yn, neck_kappa(yn, q));
-    // no contact found: the meridian is too long and flat, i.e. "too much volume"
-    if (!s.ok) return Residual{false, 0.0, 1};
+    // no contact found: on the first-root sheet the meridian is too long and flat ("too much
+    // volume"); a second-root sheet ends at the tangency, where its volume is smallest
+    if (!s.ok) return Residual{false, 0.0, failure_sign};
     const double r = std::log(s.volume) - log_target;
     return Residual{true, r, r < 0.0 ? -1 : 1};
   };
@@ -359,8 +389,9 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
   Shot sa, sb, sc;
   double qa = q_guess;
   Residual ra = evaluate(qa, sa);
-  for (int k = 0; k < MAX_BRACKET_STEPS && !ra.valid; ++k) {
-    qa -= 0.5;
+  // the valid band can be narrow (second-root sheets): back off in growing steps
+  for (int k = 0; k < 12 && !ra.valid; ++k) {
+    qa = q_guess - 0.004 * std::pow(2.0, k);
     ra = evaluate(qa, sa);
   }
   if (!ra.valid) return false;
@@ -371,7 +402,9 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
   }
 
   // secant steps from the warm start until the root is bracketed
-  double qb = qa + (ra.sign < 0 ? 0.05 : -0.05);
+  // V grows with q on the first-root sheet and falls with q on a second-root sheet
+  const double first_step = (failure_sign > 0) ? 0.05 : 0.002;
+  double qb = qa - ra.sign * failure_sign * first_step;
   Residual rb = evaluate(qb, sb);
   int k = 0;
   while (rb.sign == ra.sign) {
@@ -502,6 +535,7 @@ bool ConstantVolumeBranch::find_rupture()
   double b = yn_scan[best], c = yn_scan[best + 1];
   double s_b = s_scan[best];
   bool a_valid = best > 0 && ok_scan[best - 1];
+  Shot shot_b;
   for (int it = 0; !a_valid && it < 40; ++it) {
     const double m = 0.5 * (a + b);
     Shot sm;
@@ -514,16 +548,39 @@ bool ConstantVolumeBranch::find_rupture()
       c = b;
       b = m;
       s_b = sm.separation;
+      shot_b = sm;
     }
   }
-  if (!a_valid) return false;    // S still rising where the branch ends: no fold found
+  if (!a_valid || b - a < 1e-6 * b) {
+    // S still rising where the branch ends: report the end (a lower bound, may be continued)
+    yn_rupture = b;
+    rupture_at_branch_end = true;
+    if (shot_b.ok) {
+      rupture = shot_b;
+      return true;
+    }
+    return at_neck(yn_rupture, rupture);
+  }
 
-  // Brent's minimisation of -S(yn) on [a, c]
+  if (!take_maximum(maximise_separation(a, b, c, s_b))) return false;
+  // maximum on the edge of the computable branch: S_c is then a lower bound
+  Shot probe;
+  const Shot kept = rupture;
+  rupture_at_branch_end = !at_neck(yn_rupture * (1.0 - 1e-4), probe);
+  if (!at_neck(yn_rupture, rupture)) rupture = kept;
+  return true;
+}
+
+// Brent's minimisation of -S(yn) on [a, c], S(b) above both ends
+double ConstantVolumeBranch::maximise_separation(double a, double b, double c, double s_b)
+{
   static constexpr double GOLDEN = 0.3819660112501051;
   static constexpr double FOLD_TOLERANCE = 1e-7;
+  best_shot = Shot();
   auto minus_separation = [&](double yn) {
     Shot s;
     if (!at_neck(yn, s)) return 1e3;
+    if (!best_shot.ok || s.separation > best_shot.separation) best_shot = s;
     return -s.separation;
   };
   double x = b, w = b, v = b;
@@ -584,13 +641,50 @@ bool ConstantVolumeBranch::find_rupture()
       }
     }
   }
-  yn_rupture = x;
-  if (!at_neck(yn_rupture, rupture)) return false;
-  // maximum on the edge of the computable branch: S_c is then a lower bound
-  Shot probe;
-  rupture_at_branch_end = !at_neck(yn_rupture * (1.0 - 1e-4), probe);
-  if (!at_neck(yn_rupture, rupture)) return false;
-  return true;
+  return x;
+}
+
+// the branch beyond a tangency of the contact condition near yn_end (on the sheet of p):
+// it starts a little below yn_end, in a narrow band of q below the tangency, and S(yn) rises
+// towards smaller necks up to its maximum
+bool ConstantVolumeBranch::continue_rupture(double yn_end, double s_end, double q_end)
+{
+  static constexpr double STEP = 0.985;
+  static constexpr int MAX_STEPS = 150;
+  static constexpr int MAX_MISSES = 8;    // the continuation starts close to yn_end
+  double yn_prev2 = 0.0, yn_prev = 0.0, s_prev = 0.0, yn = yn_end;
+  int found = 0;
+  q_guess = q_end;
+  Shot s;
+  for (int k = 0; k < MAX_STEPS; ++k) {
+    yn *= STEP;
+    if (!at_neck(yn, s)) {
+      if (found == 0 && k < MAX_MISSES) {
+        q_guess = q_end;
+        continue;
+      }
+      break;
+    }
+    if (found == 0) {
+      if (s.separation < s_end) return false;    // not a continuation of the old branch
+      yn_branch_start = yn;
+    }
+    if (found > 0 && s.separation < s_prev) {
+      const double upper = (found >= 2) ? yn_prev2 : yn_prev / STEP;
+      if (!take_maximum(maximise_separation(yn, yn_prev, upper, s_prev))) return false;
+      rupture_at_branch_end = false;
+      return true;
+    }
+    ++found;
+    yn_prev2 = yn_prev;
+    yn_prev = yn;
+    s_prev = s.separation;
+  }
+  if (found == 0) return false;
+  // S still rising where this sheet ends too: report its last point as a lower bound
+  yn_rupture = yn_prev;
+  rupture_at_branch_end = true;
+  return at_neck(yn_rupture, rupture);
 }
 
 bool ConstantVolumeBranch::find_contact()
@@ -683,6 +777,70 @@ bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double y
   }
   return false;
 }
+
+/* ----------------------------------------------------------------------
+   the constant-volume solution of one bridge: the branch from contact, and where that one
+   ends at a tangency of a contact condition before S(yn) has peaked, its continuation on
+   the sheet that takes the second root of that condition (equal spheres with theta >~ 30 deg,
+   sphere-plane with theta >~ 40 deg)
+------------------------------------------------------------------------- */
+
+class BridgeSolution {
+ public:
+  BridgeSolution(const Params &p, double volume) : first(p, volume), second(p, volume) {}
+
+  bool find_rupture_and_contact()
+  {
+    if (!first.find_rupture() || !first.find_contact()) return false;
+    if (!first.rupture_at_branch_end) return true;
+    const double q_end = -std::log(1.0 - first.rupture.kappa * first.rupture.yn);
+    static constexpr int SHEETS[3][2] = {{1, 1}, {1, 0}, {0, 1}};
+    for (const auto &sheet : SHEETS) {
+      // a plane has its own second root (psi passing 90 deg - theta twice); the reference
+      // solver stops at that tangency and so do we (S_c then flagged as at the branch end)
+      if (first.p.plane && sheet[1]) continue;
+      second.p = first.p;
+      second.p.skip_i = sheet[0];
+      second.p.skip_j = sheet[1];
+      if (second.continue_rupture(first.yn_rupture, first.rupture.separation, q_end) &&
+          second.rupture.separation > first.rupture.separation) {
+        extended = true;
+        return true;
+      }
+    }
+    return true;
+  }
+
+  const Shot &rupture() const { return extended ? second.rupture : first.rupture; }
+  const Shot &contact() const { return first.contact; }
+  bool at_branch_end() const
+  {
+    return extended ? second.rupture_at_branch_end : first.rupture_at_branch_end;
+  }
+
+  // stable profile at 0 < S < S_c; walking towards contact, *yn_done narrows the bracket
+  bool at_separation(double separation, Shot &shot, double *yn_done_first = nullptr,
+                     double *yn_done_second = nullptr)
+  {
+    if (extended && separation > first.rupture.separation) {
+      double lo = (yn_done_second && *yn_done_second > 0.0) ? *yn_done_second : second.yn_rupture;
+      if (second.at_separation(separation, shot, lo, second.yn_branch_start)) {
+        if (yn_done_second) *yn_done_second = shot.yn;
+        return true;
+      }
+      // in the sliver between the two branch ends
+      return second.at_neck(second.yn_branch_start, shot);
+    }
+    double lo = (yn_done_first && *yn_done_first > 0.0) ? *yn_done_first : first.yn_rupture;
+    if (!first.at_separation(separation, shot, lo, first.yn_contact)) return false;
+    if (yn_done_first) *yn_done_first = shot.yn;
+    return true;
+  }
+
+ private:
+  ConstantVolumeBranch first, second;
+  bool extended = false;
+};
 
 YoungLaplaceState make_state(const Shot &shot, double volume)
 {
@@ -786,12 +944,12 @@ YoungLaplaceRupture YoungLaplaceBridge::rupture_reduced(double volume) const
 {
   check_volume(volume);
   YoungLaplaceRupture out;
-  ConstantVolumeBranch branch(Params{plane, ratio_j, angle_i, angle_j}, volume);
-  if (!branch.find_rupture()) return out;
+  BridgeSolution solution(Params{plane, ratio_j, angle_i, angle_j}, volume);
+  if (!solution.find_rupture_and_contact()) return out;
   out.status = BridgeStatus::OK;
-  out.separation = branch.rupture.separation;
-  out.at_branch_end = branch.rupture_at_branch_end;
-  out.state = make_state(branch.rupture, volume);
+  out.separation = solution.rupture().separation;
+  out.at_branch_end = solution.at_branch_end();
+  out.state = make_state(solution.rupture(), volume);
   return out;
 }
 
@@ -804,16 +962,15 @@ YoungLaplaceState YoungLaplaceBridge::solve_reduced(double volume, double separa
   YoungLaplaceState st;
   st.volume = volume;
   st.separation = separation;
-  ConstantVolumeBranch branch(Params{plane, ratio_j, angle_i, angle_j}, volume);
-  if (!branch.find_rupture()) return st;
-  if (separation >= branch.rupture.separation) {
+  BridgeSolution solution(Params{plane, ratio_j, angle_i, angle_j}, volume);
+  if (!solution.find_rupture_and_contact()) return st;
+  if (separation >= solution.rupture().separation) {
     st.status = BridgeStatus::RUPTURED;
     return st;
   }
-  if (!branch.find_contact()) return st;
-  if (separation == 0.0) return make_state(branch.contact, volume);
+  if (separation == 0.0) return make_state(solution.contact(), volume);
   Shot shot;
-  if (!branch.at_separation(separation, shot, branch.yn_rupture, branch.yn_contact)) return st;
+  if (!solution.at_separation(separation, shot)) return st;
   return make_state(shot, volume);
 }
 
@@ -830,12 +987,12 @@ YoungLaplaceRupture YoungLaplaceBridge::solve_branch_reduced(double volume, int 
     states[k] = YoungLaplaceState();
     states[k].volume = volume;
   }
-  ConstantVolumeBranch branch(Params{plane, ratio_j, angle_i, angle_j}, volume);
-  if (!branch.find_rupture() || !branch.find_contact()) return out;
-  const double sc = branch.rupture.separation;
+  BridgeSolution solution(Params{plane, ratio_j, angle_i, angle_j}, volume);
+  if (!solution.find_rupture_and_contact()) return out;
+  const double sc = solution.rupture().separation;
   out.separation = sc;
-  out.at_branch_end = branch.rupture_at_branch_end;
-  out.state = make_state(branch.rupture, volume);
+  out.at_branch_end = solution.at_branch_end();
+  out.state = make_state(solution.rupture(), volume);
   out.status = BridgeStatus::OK;
 
   // walk from rupture towards contact so that each search starts from the previous neck
@@ -843,18 +1000,17 @@ YoungLaplaceRupture YoungLaplaceBridge::solve_branch_reduced(double volume, int 
   for (int k = 0; k < npoints; ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(),
                    [fractions](int a, int b) { return fractions[a] > fractions[b]; });
-  double yn_done = branch.yn_rupture;
+  double yn_done_first = 0.0, yn_done_second = 0.0;
   for (const int k : order) {
     const double f = fractions[k];
     if (f == 1.0) {
       states[k] = out.state;
     } else if (f == 0.0) {
-      states[k] = make_state(branch.contact, volume);
+      states[k] = make_state(solution.contact(), volume);
     } else {
       Shot shot;
-      if (branch.at_separation(f * sc, shot, yn_done, branch.yn_contact)) {
+      if (solution.at_separation(f * sc, shot, &yn_done_first, &yn_done_second)) {
         states[k] = make_state(shot, volume);
-        yn_done = shot.yn;
       } else {
         states[k].separation = f * sc;
         out.status = BridgeStatus::NO_SOLUTION;

@@ -454,7 +454,7 @@ void ComputeRSD::compute_vector()
   // sums over the samples in sample order: the same on every rank and rank count
   int nused = 0;
   double sum_dev2 = 0.0, sum_inv_z = 0.0, sum_z = 0.0, sum_q = 0.0;
-  double sum_load = 0.0, sum_load2 = 0.0;
+  double sum_load = 0.0;
   for (int s = 0; s < nsamples; ++s) {
     const bigint z = count_all[2 * s];
     const bigint zc = count_all[2 * s + 1];
@@ -477,7 +477,6 @@ void ComputeRSD::compute_vector()
     sum_z += static_cast<double>(z);
     sum_q += q;
     sum_load += loading;
-    sum_load2 += loading * loading;
   }
 
   for (int k = 0; k < NSTATS; ++k) stats[k] = 0.0;
@@ -491,9 +490,14 @@ void ComputeRSD::compute_vector()
     stats[MEAN_Z] = sum_z / n;
     stats[MEAN_Q] = sum_q / n;
     if (density > 0.0) {
+      // two passes: equal loadings give a standard deviation of exactly zero
       const double mean = sum_load / n;
+      double sum_dev = 0.0;
+      for (int s = 0; s < nsamples; ++s)
+        if (per_sample[s][COL_USED] > 0.0)
+          sum_dev += (per_sample[s][COL_LOADING] - mean) * (per_sample[s][COL_LOADING] - mean);
       stats[MEAN_LOADING] = mean;
-      stats[STD_LOADING] = std::sqrt(std::max(0.0, sum_load2 / n - mean * mean));
+      stats[STD_LOADING] = std::sqrt(sum_dev / n);
     }
   }
   vector = stats;

@@ -26,14 +26,16 @@ class LiquidHolder {
     ATTRIBUTE_NONE             // not attributed (reservoirs, e.g. liquid kept by a wall)
   };
 
-  virtual ~LiquidHolder() = default;
-
   // total liquid held by this style, summed over all MPI ranks (collective call)
   virtual double liquid_held() = 0;
 
   // add to per_atom[i], for every owned atom i, the liquid of this style attributed to it;
   // liquid that is not attributable (a wall reservoir) is left out; not collective
   virtual void attribute_liquid(double *per_atom, Attribution how) = 0;
+
+ protected:
+  // holders are LAMMPS styles, deleted as such, never through this interface
+  ~LiquidHolder() = default;
 };
 
 }    // namespace LAMMPS_NS

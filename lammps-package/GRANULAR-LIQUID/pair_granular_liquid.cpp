@@ -1,0 +1,1081 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Liquid bridges between partially wet particles (Schmelzle et al. 2018):
+   the dry contact law of pair_style granular plus capillary bridges that form
+   at first contact from the liquid on the lattice points facing the partner,
+   act until the rupture distance and return their liquid as drops.
+
+   Liquid is only ever moved by the owner of a particle. Formation and rupture
+   events are found by one copy of each pair (the "master" copy), gathered on
+   all ranks and processed in the order of the atom IDs, so that results do
+   not depend on the neighbor order or the number of ranks.
+------------------------------------------------------------------------- */
+
+#include "pair_granular_liquid.h"
+
+#include "atom.h"
+#include "atom_vec_sphere_liquid.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "granular_model.h"
+#include "gran_sub_mod_normal.h"
+#include "liquid_bridge_laws.h"
+#include "liquid_bridge_volume.h"
+#include "liquid_drop.h"
+#include "liquid_lattice.h"
+#include "liquid_rotation.h"
+#include "liquid_transfer.h"
+#include "math_const.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using MathConst::DEG2RAD;
+using MathConst::RAD2DEG;
+
+namespace GL = GranularLiquid;
+
+// event records exchanged between ranks: kind, tag_lo, tag_hi, n (lo -> hi, world), a, b,
+// type_lo, type_hi; a, b = radii of lo and hi (formation) or their shares (rupture)
+static constexpr int EVENT_SIZE = 10;
+static constexpr int REPLY_SIZE = 4;    // tag_lo, tag_hi, side (0 = lo, 1 = hi), volume
+static constexpr double RUPTURE = 0.0;  // ruptures are processed before formations
+static constexpr double FORMATION = 1.0;
+enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NEXTRA };
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
+    PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0), npoints(0),
+    max_liquid_type(nullptr), nformed(0.0), nruptured(0.0), nclipped(0.0),
+    attribution(nullptr), nmax_attribution(0)
+{
+  // LAMMPS' pair granular never initializes its global cutoff: after read_restart without
+  // a new pair_style it would be 0 and no pair would ever be found
+  cutoff_global = -1.0;
+
+  restartinfo = 1;
+  comm_reverse = 1;
+  nextra = NEXTRA;
+  pvector = new double[nextra];
+  for (int m = 0; m < nextra; ++m) pvector[m] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularLiquid::~PairGranularLiquid()
+{
+  delete[] pvector;
+  memory->sfree(params);
+  delete[] wetting;
+  delete[] max_liquid_type;
+  memory->destroy(attribution);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::allocate_liquid()
+{
+  if (params) return;
+  const int n = atom->ntypes;
+  params = (BridgeParams **) memory->smalloc((n + 1) * sizeof(BridgeParams *) +
+                                                 (n + 1) * (n + 1) * sizeof(BridgeParams),
+                                             "pair:liquid_params");
+  auto *block = reinterpret_cast<BridgeParams *>(params + (n + 1));
+  for (int i = 0; i <= n; ++i) params[i] = block + i * (n + 1);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) params[i][j] = BridgeParams{};
+  wetting = new int[n + 1];
+  max_liquid_type = new double[n + 1];
+  for (int i = 0; i <= n; ++i) {
+    wetting[i] = WETTING_DEFAULT;
+    max_liquid_type[i] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J <granular model ...> liquid <law> keyword value ...
+   or ... liquid none
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::coeff(int narg, char **arg)
+{
+  int iliquid = -1;
+  for (int iarg = 2; iarg < narg; ++iarg)
+    if (strcmp(arg[iarg], "liquid") == 0) iliquid = iarg;
+  if (iliquid < 0)
+    error->all(FLERR, "pair_coeff for pair style granular/liquid needs the liquid sub-model: "
+                      "add 'liquid <law> surface_tension <gamma> contact_angle <theta>' or "
+                      "'liquid none'");
+
+  // the dry contact law is parsed by pair_style granular
+  PairGranular::coeff(iliquid, arg);
+  allocate_liquid();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  parse_liquid(narg, arg, iliquid, ilo, ihi, jlo, jhi);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::parse_liquid(int narg, char **arg, int iarg, int ilo, int ihi, int jlo,
+                                      int jhi)
+{
+  BridgeParams bp{};
+  bp.set = 1;
+  bp.wet = 1;
+  bp.force_law = static_cast<int>(GL::ForceLaw::MIKAMI);
+  bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LOG10_READING);
+  bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE);
+  bp.rupture_law = -1;
+  bp.transfer_rule = static_cast<int>(GL::TransferRule::RADIUS_CUBED);
+  bp.drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
+  bp.surface_tension = -1.0;
+  bp.theta_i = bp.theta_j = -1.0;
+  bp.max_volume = -1.0;
+  int wetting_one = WETTING_DEFAULT;
+  int nangles = 0;
+
+  if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid", error);
+  const std::string law = arg[iarg + 1];
+  if (law == "none") {
+    bp.wet = 0;
+    iarg += 2;
+  } else {
+    if (law == "mikami")
+      bp.force_law = static_cast<int>(GL::ForceLaw::MIKAMI);
+    else if (law == "willett")
+      bp.force_law = static_cast<int>(GL::ForceLaw::WILLETT_CLOSED);
+    else if (law == "willett/numeric")
+      bp.force_law = static_cast<int>(GL::ForceLaw::WILLETT_NUMERIC);
+    else
+      error->all(FLERR, iarg + 1,
+                 "pair_coeff liquid: unknown force law {}: expected mikami, willett, "
+                 "willett/numeric or none", law);
+    iarg += 2;
+  }
+
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (kw == "surface_tension") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid surface_tension", error);
+      bp.surface_tension = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(bp.surface_tension >= 0.0) || !std::isfinite(bp.surface_tension))
+        error->all(FLERR, iarg + 1, "pair_coeff liquid: surface_tension must be >= 0, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "contact_angle") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid contact_angle", error);
+      int nvalues = 1;
+      if (iarg + 2 < narg && utils::is_double(arg[iarg + 2])) nvalues = 2;
+      double angles[2];
+      for (int m = 0; m < nvalues; ++m) {
+        angles[m] = utils::numeric(FLERR, arg[iarg + 1 + m], false, lmp);
+        if (!(angles[m] >= 0.0 && angles[m] < 180.0))
+          error->all(FLERR, iarg + 1 + m,
+                     "pair_coeff liquid: contact_angle must be in [0, 180) degrees, got {}",
+                     arg[iarg + 1 + m]);
+      }
+      nangles = nvalues;
+      bp.theta_i = angles[0] * DEG2RAD;
+      bp.theta_j = (nvalues == 2 ? angles[1] : angles[0]) * DEG2RAD;
+      iarg += 1 + nvalues;
+    } else if (kw == "rupture") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid rupture", error);
+      const std::string value = arg[iarg + 1];
+      if (value == "mikami")
+        bp.rupture_law = static_cast<int>(GL::RuptureLaw::MIKAMI);
+      else if (value == "lian")
+        bp.rupture_law = static_cast<int>(GL::RuptureLaw::LIAN);
+      else if (value == "willett")
+        bp.rupture_law = static_cast<int>(GL::RuptureLaw::WILLETT);
+      else
+        error->all(FLERR, iarg + 1,
+                   "pair_coeff liquid: unknown rupture law {}: expected mikami, lian or willett",
+                   value);
+      iarg += 2;
+    } else if (kw == "transfer") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid transfer", error);
+      const std::string value = arg[iarg + 1];
+      if (value == "half")
+        bp.transfer_rule = static_cast<int>(GL::TransferRule::HALF);
+      else if (value == "contribution")
+        bp.transfer_rule = static_cast<int>(GL::TransferRule::CONTRIBUTION);
+      else if (value == "radius")
+        bp.transfer_rule = static_cast<int>(GL::TransferRule::RADIUS_CUBED);
+      else
+        error->all(FLERR, iarg + 1,
+                   "pair_coeff liquid: unknown transfer rule {}: expected half, contribution "
+                   "or radius", value);
+      iarg += 2;
+    } else if (kw == "angles") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid angles", error);
+      const std::string value = arg[iarg + 1];
+      if (value == "mean_cosine")
+        bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE);
+      else if (value == "mean_angle")
+        bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_ANGLE);
+      else if (value == "mean_cosine_angle")
+        bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE_ANGLE);
+      else
+        error->all(FLERR, iarg + 1,
+                   "pair_coeff liquid: unknown angle rule {}: expected mean_cosine, mean_angle "
+                   "or mean_cosine_angle", value);
+      iarg += 2;
+    } else if (kw == "mikami_log") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid mikami_log", error);
+      const std::string value = arg[iarg + 1];
+      if (value == "log10")
+        bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LOG10_READING);
+      else if (value == "ln")
+        bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LITERAL_LN);
+      else
+        error->all(FLERR, iarg + 1, "pair_coeff liquid: mikami_log must be log10 or ln, got {}",
+                   value);
+      iarg += 2;
+    } else if (kw == "drop") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid drop", error);
+      const std::string value = arg[iarg + 1];
+      if (value == "approx")
+        bp.drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
+      else if (value == "exact")
+        bp.drop_mode = static_cast<int>(GL::DropShapeMode::EXACT);
+      else
+        error->all(FLERR, iarg + 1, "pair_coeff liquid: drop must be approx or exact, got {}",
+                   value);
+      iarg += 2;
+    } else if (kw == "wetting") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid wetting", error);
+      const std::string value = arg[iarg + 1];
+      if (value == "film")
+        wetting_one = WETTING_FILM;
+      else if (value == "lattice")
+        wetting_one = WETTING_LATTICE;
+      else
+        error->all(FLERR, iarg + 1, "pair_coeff liquid: wetting must be film or lattice, got {}",
+                   value);
+      iarg += 2;
+    } else if (kw == "max_volume") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid max_volume", error);
+      bp.max_volume = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(bp.max_volume > 0.0))
+        error->all(FLERR, iarg + 1, "pair_coeff liquid: max_volume must be > 0, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "pair_coeff liquid: unknown keyword {}", kw);
+    }
+  }
+
+  if (bp.wet) {
+    if (bp.surface_tension < 0.0)
+      error->all(FLERR, "pair_coeff liquid {}: keyword surface_tension is required", law);
+    if (bp.theta_i < 0.0)
+      error->all(FLERR, "pair_coeff liquid {}: keyword contact_angle is required", law);
+    // each force law comes with the rupture criterion fitted to the same data
+    if (bp.rupture_law < 0)
+      bp.rupture_law = static_cast<int>(bp.force_law == static_cast<int>(GL::ForceLaw::MIKAMI)
+                                            ? GL::RuptureLaw::MIKAMI
+                                            : GL::RuptureLaw::WILLETT);
+  }
+
+  for (int i = ilo; i <= ihi; ++i) {
+    for (int j = std::max(jlo, i); j <= jhi; ++j) {
+      if (i == j && nangles == 2)
+        error->all(FLERR, "pair_coeff liquid: two contact angles are for unlike types I J; "
+                          "pair_coeff {} {} sets like types and takes one contact_angle", arg[0],
+                   arg[1]);
+      params[i][j] = bp;
+      params[j][i] = bp;
+      std::swap(params[j][i].theta_i, params[j][i].theta_j);
+    }
+    if (wetting_one != WETTING_DEFAULT && i >= jlo && i <= jhi) wetting[i] = wetting_one;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::init_style()
+{
+  auto *avec = AtomVecSphereLiquid::require(lmp, "Pair style granular/liquid");
+  npoints = avec->get_npoints();
+  if (!lattice || lattice->size() != npoints)
+    lattice = std::make_unique<GL::FibonacciLattice>(npoints);
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style granular/liquid requires ghost atoms store velocity: use "
+                      "comm_modify vel yes");
+  if (heat_flag) error->all(FLERR, "Pair style granular/liquid does not support heat models");
+  if (!params) error->all(FLERR, "Pair style granular/liquid: no pair_coeff given");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair style granular/liquid requires an atom map: use atom_modify map "
+                      "array (or hash)");
+
+  // the orientation of lattice particles must follow their rotation
+  bool lattice_types = false;
+  for (int t = 1; t <= atom->ntypes; ++t)
+    if (uses_lattice(t)) lattice_types = true;
+  if (lattice_types && modify->get_fix_by_style("^nve/bpm/sphere").empty() && comm->me == 0)
+    error->warning(FLERR, "Pair style granular/liquid: no fix nve/bpm/sphere integrates the "
+                          "particle orientations; the surface liquid will not turn with the "
+                          "particles");
+
+  // history layout: the dry contact model's values (shared by all models, as in pair
+  // granular), then the liquid given to the bridge by the lower and the higher atom ID
+  int size_max[NSUBMODELS] = {0};
+  extra_svector = 0;
+  for (int n = 0; n < nmodels; n++) {
+    GranularModel *model = models_list[n];
+    if (model->nondefault_history_transfer)
+      error->all(FLERR, "Pair style granular/liquid does not support the sub-model of types "
+                        "with non-default history transfer (e.g. mdr)");
+    if (model->beyond_contact)
+      error->all(FLERR, "Pair style granular/liquid needs a dry normal model that acts only "
+                        "in contact (e.g. hertz/material), not {}",
+                 model->normal_model->name);
+    int nsvector_total = 0;
+    for (int i = 0; i < NSUBMODELS; i++) {
+      nsvector_total += model->sub_models[i]->nsvector;
+      size_max[i] = std::max(size_max[i], model->sub_models[i]->size_history);
+    }
+    extra_svector = std::max(extra_svector, nsvector_total);
+  }
+  granular_history = 0;
+  for (int i = 0; i < NSUBMODELS; i++) granular_history += size_max[i];
+  for (int n = 0; n < nmodels; n++) {
+    int next_index = 0;
+    for (int i = 0; i < NSUBMODELS; i++) {
+      models_list[n]->sub_models[i]->history_index = next_index;
+      next_index += size_max[i];
+    }
+  }
+  size_history = granular_history + LIQUID_SLOTS;
+  use_history = 1;
+  beyond_contact = 1;
+  nondefault_history_transfer = 1;
+
+  // svector: the 12 values of pair granular, its sub-model extras, bridge volume and force
+  single_extra = 12 + extra_svector + 2;
+  delete[] svector;
+  svector = new double[single_extra];
+
+  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+
+  if (fix_history == nullptr) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        id_dummy, fmt::format("{} all NEIGH_HISTORY {}", id_history, size_history), 1));
+    fix_history->pair = this;
+  } else {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(id_history));
+    if (!fix_history) error->all(FLERR, "Could not find pair fix neigh history ID");
+  }
+
+  auto fixlist = modify->get_fix_by_style("^freeze");
+  if (fixlist.size() > 1) error->all(FLERR, "Only one fix freeze command at a time allowed");
+  freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
+
+  fix_rigid = nullptr;
+  for (const auto &ifix : modify->get_fix_list()) {
+    if (ifix->rigid_flag) {
+      if (fix_rigid) error->all(FLERR, "Only one fix rigid command at a time allowed");
+      fix_rigid = ifix;
+    }
+  }
+
+  // largest radius and largest liquid load per type, for the neighbor cutoff
+  const int ntypes = atom->ntypes;
+  std::vector<double> rad_dynamic(ntypes + 1, 0.0), rad_frozen(ntypes + 1, 0.0);
+  std::vector<double> liquid_one(ntypes + 1, 0.0);
+  for (auto &ifix : modify->get_fix_by_style("^pour|^deposit")) {
+    for (int t = 1; t <= ntypes; t++) {
+      int itype = t;
+      double maxrad = *((double *) ifix->extract("radius", itype));
+      if (maxrad > 0.0) rad_dynamic[t] = std::max(rad_dynamic[t], maxrad);
+    }
+  }
+  double **liquid = avec->get_liquid();
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    if (atom->mask[i] & freeze_group_bit)
+      rad_frozen[t] = std::max(rad_frozen[t], atom->radius[i]);
+    else
+      rad_dynamic[t] = std::max(rad_dynamic[t], atom->radius[i]);
+    double sum = 0.0;
+    for (int k = 0; k < npoints; ++k) sum += liquid[i][k];
+    liquid_one[t] = std::max(liquid_one[t], sum);
+  }
+  MPI_Allreduce(&rad_dynamic[1], &maxrad_dynamic[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&rad_frozen[1], &maxrad_frozen[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&liquid_one[1], &max_liquid_type[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::init_one(int i, int j)
+{
+  double cutoff = PairGranular::init_one(i, j);
+
+  BridgeParams &bp = params[i][j];
+  if (!bp.set) {
+    const BridgeParams &pi = params[i][i], &pj = params[j][j];
+    if (!pi.set || !pj.set)
+      error->all(FLERR, "Pair style granular/liquid: no liquid sub-model for types {} {}: "
+                        "give pair_coeff {} {} ... liquid ... (or liquid none)", i, j, i, j);
+    if (pi.wet != pj.wet || pi.force_law != pj.force_law ||
+        pi.mikami_coefficients != pj.mikami_coefficients ||
+        pi.angle_combination != pj.angle_combination || pi.rupture_law != pj.rupture_law ||
+        pi.transfer_rule != pj.transfer_rule || pi.surface_tension != pj.surface_tension)
+      error->all(FLERR, "Pair style granular/liquid: the liquid sub-models of types {} and {} "
+                        "differ (law, surface tension, rupture or transfer); set pair_coeff {} {} "
+                        "explicitly", i, j, i, j);
+    // unlike types keep both contact angles: no averaging at this point
+    bp = pi;
+    bp.set = 2;
+    bp.theta_i = pi.theta_i;
+    bp.theta_j = pj.theta_i;
+    bp.drop_mode = pi.drop_mode;
+    bp.max_volume = (pi.max_volume > 0.0 && pj.max_volume > 0.0)
+        ? std::max(pi.max_volume, pj.max_volume) : -1.0;
+  }
+  params[j][i] = bp;
+  std::swap(params[j][i].theta_i, params[j][i].theta_j);
+
+  // the neighbor list must hold every pair until its bridge can rupture: extend the dry
+  // cutoff by the rupture distance of the largest bridge these types can form
+  if (bp.wet && cutoff_type[i][j] < 0.0 && cutoff_global < 0.0) {
+    // liquid moves between types: any particle may come to hold the largest initial load
+    double max_load = 0.0;
+    for (int t = 1; t <= atom->ntypes; ++t) max_load = std::max(max_load, max_liquid_type[t]);
+    const double vmax = bp.max_volume > 0.0 ? bp.max_volume : 2.0 * max_load;
+    const double ri = std::max(maxrad_dynamic[i], maxrad_frozen[i]);
+    const double rj = std::max(maxrad_dynamic[j], maxrad_frozen[j]);
+    if (vmax > 0.0 && ri > 0.0 && rj > 0.0) cutoff = ri + rj + rupture_distance(bp, vmax, ri, rj);
+  }
+  return cutoff;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairGranularLiquid::uses_lattice(int type) const
+{
+  if (npoints <= 1) return false;
+  if (wetting && wetting[type] == WETTING_FILM) return false;
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::capillary_force(const BridgeParams &bp, double gap, double volume,
+                                           double ri, double rj) const
+{
+  GL::BridgeLawOptions opt;
+  opt.force_law = static_cast<GL::ForceLaw>(bp.force_law);
+  opt.mikami_coefficients = static_cast<GL::MikamiCoefficients>(bp.mikami_coefficients);
+  opt.angle_combination = static_cast<GL::AngleCombination>(bp.angle_combination);
+  opt.rupture_law = static_cast<GL::RuptureLaw>(bp.rupture_law);
+  return GL::capillary_force(opt, gap, volume, ri, rj, bp.theta_i, bp.theta_j,
+                             bp.surface_tension);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::rupture_distance(const BridgeParams &bp, double volume, double ri,
+                                            double rj) const
+{
+  return GL::rupture_distance(static_cast<GL::RuptureLaw>(bp.rupture_law), volume, ri, rj,
+                              bp.theta_i, bp.theta_j);
+}
+
+/* ----------------------------------------------------------------------
+   one copy of each pair decides on events: with newton off a pair of an owned
+   and a ghost atom is held by two ranks, and the one owning the lower ID decides
+------------------------------------------------------------------------- */
+
+bool PairGranularLiquid::is_master_copy(int i, int j) const
+{
+  if (force->newton_pair || j < atom->nlocal) return true;
+  return atom->tag[i] < atom->tag[j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::compute(int eflag, int vflag)
+{
+  const bool history_update = update->setupflag == 0;
+  for (int n = 0; n < nmodels; n++) models_list[n]->history_update = history_update;
+
+  ev_init(eflag, vflag);
+
+  if (fix_rigid && neighbor->ago == 0) {
+    int tmp;
+    int *body = (int *) fix_rigid->extract("body", tmp);
+    auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+    if (atom->nmax > nmax) {
+      memory->destroy(mass_rigid);
+      nmax = atom->nmax;
+      memory->create(mass_rigid, nmax, "pair:mass_rigid");
+    }
+    for (int i = 0; i < atom->nlocal; i++)
+      mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
+    comm->forward_comm(this);
+  }
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  double *special_lj = force->special_lj;
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+
+  // pass 1: bridges that form or rupture in this step (master copies only); no events are
+  // looked for during setup, so that run 0 and the first step of a run agree
+  events_local.clear();
+  if (history_update) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      int *touch = firsttouch[i];
+      double *allhistory = firsthistory[i];
+      int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        int j = jlist[jj];
+        if (special_lj[sbmask(j)] == 0.0) continue;
+        j &= NEIGHMASK;
+        if (!is_master_copy(i, j)) continue;
+        const BridgeParams &bp = params[type[i]][type[j]];
+        if (!bp.wet) continue;
+        const double *liq = &allhistory[size_history * jj + granular_history];
+        const double vbridge = liq[0] + liq[1];
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double radsum = radius[i] + radius[j];
+        const bool overlap = rsq < radsum * radsum;
+        if (!overlap && vbridge <= 0.0) continue;
+        const double r = sqrt(rsq);
+        const double gap = r - radsum;
+        const bool i_is_lo = tag[i] < tag[j];
+        const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
+        const double sign = (i_is_lo ? 1.0 : -1.0) / r;
+        const double n_lo_hi[3] = {sign * dx, sign * dy, sign * dz};
+
+        if (overlap && touch[jj] == 0 && vbridge <= 0.0) {
+          events_local.insert(events_local.end(),
+                              {FORMATION, (double) tag[lo], (double) tag[hi], n_lo_hi[0],
+                               n_lo_hi[1], n_lo_hi[2], radius[lo], radius[hi], (double) type[lo],
+                               (double) type[hi]});
+        } else if (!overlap && vbridge > 0.0) {
+          const double s_rupture = rupture_distance(bp, vbridge, radius[i], radius[j]);
+          const double s_cutoff = sqrt(cutsq[type[i]][type[j]]) - radsum;
+          if (gap >= s_rupture || gap >= s_cutoff) {
+            GL::TransferInput in;
+            in.ri = radius[lo];
+            in.rj = radius[hi];
+            in.contribution_i = liq[0];
+            in.contribution_j = liq[1];
+            double v_lo, v_hi;
+            GL::split_bridge(static_cast<GL::TransferRule>(bp.transfer_rule), in, vbridge, v_lo,
+                             v_hi);
+            // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
+            const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
+            events_local.insert(events_local.end(),
+                                {RUPTURE + 2.0 * clipped, (double) tag[lo], (double) tag[hi],
+                                 n_lo_hi[0], n_lo_hi[1], n_lo_hi[2], v_lo, v_hi,
+                                 (double) type[lo], (double) type[hi]});
+          }
+        }
+      }
+    }
+    process_events();
+  }
+
+  // pass 2: forces
+  double nbridges = 0.0, vbridges = 0.0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      if (factor_lj == 0.0) continue;
+      const int jtype = type[j];
+      GranularModel *model = models_list[types_indices[itype][jtype]];
+      double *history = &allhistory[size_history * jj];
+      const double *liq = history + granular_history;
+      const double vbridge = liq[0] + liq[1];
+      const bool bridged = vbridge > 0.0;
+
+      model->xi = x[i];
+      model->xj = x[j];
+      model->radi = radius[i];
+      model->radj = radius[j];
+      model->i = i;
+      model->j = j;
+      model->itype = itype;
+      model->jtype = jtype;
+      model->touch = touch[jj];
+      const bool contact = model->check_contact();
+
+      double fpair[3] = {0.0, 0.0, 0.0};
+      double dx[3];
+      double rinv;
+      if (contact) {
+        // during setup a new contact is not marked, so that its bridge forms in the first step
+        if (history_update || bridged) touch[jj] = 1;
+        double mi = rmass[i], mj = rmass[j];
+        if (fix_rigid) {
+          if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+          if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+        }
+        double meff = mi * mj / (mi + mj);
+        if (mask[i] & freeze_group_bit) meff = mj;
+        if (mask[j] & freeze_group_bit) meff = mi;
+        model->meff = meff;
+        model->vi = v[i];
+        model->vj = v[j];
+        model->omegai = omega[i];
+        model->omegaj = omega[j];
+        model->history = history;
+        model->calculate_forces();
+        for (int d = 0; d < 3; ++d) {
+          fpair[d] = model->forces[d];
+          dx[d] = model->dx[d];
+        }
+        rinv = model->rinv;
+
+        double *torquesi = model->torquesi;
+        double *torquesj = model->torquesj;
+        MathExtra::scale3(factor_lj, torquesi);
+        MathExtra::add3(torque[i], torquesi, torque[i]);
+        if (newton_pair || j < nlocal) {
+          MathExtra::scale3(factor_lj, torquesj);
+          MathExtra::add3(torque[j], torquesj, torque[j]);
+        }
+      } else {
+        // apart: the dry law does not act, its history starts afresh at the next contact
+        for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
+        if (!bridged) {
+          touch[jj] = 0;
+          continue;
+        }
+        touch[jj] = 1;
+        for (int d = 0; d < 3; ++d) dx[d] = x[i][d] - x[j][d];
+        rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
+      }
+
+      if (bridged) {
+        const BridgeParams &bp = params[itype][jtype];
+        const double gap = contact ? 0.0 : 1.0 / rinv - radius[i] - radius[j];
+        const double fcap = capillary_force(bp, gap, vbridge, radius[i], radius[j]);
+        // attractive, along the line of centres: on i towards j
+        for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
+        if (is_master_copy(i, j)) {
+          nbridges += 1.0;
+          vbridges += vbridge;
+        }
+      }
+
+      MathExtra::scale3(factor_lj, fpair);
+      MathExtra::add3(f[i], fpair, f[i]);
+      if (newton_pair || j < nlocal) MathExtra::sub3(f[j], fpair, f[j]);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0],
+                     dx[1], dx[2]);
+    }
+  }
+
+  // pvector is summed over ranks by compute pair: local bridge counts, global counters on 0
+  pvector[NBRIDGES] = nbridges;
+  pvector[VBRIDGES] = vbridges;
+  const double global_share = (comm->me == 0) ? 1.0 : 0.0;
+  pvector[NFORMED] = global_share * nformed;
+  pvector[NRUPTURED] = global_share * nruptured;
+  pvector[NCLIPPED] = global_share * nclipped;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::gather(std::vector<double> &local, std::vector<double> &all)
+{
+  const int nprocs = comm->nprocs;
+  int nmine = static_cast<int>(local.size());
+  recvcounts.resize(nprocs);
+  displs.resize(nprocs);
+  MPI_Allgather(&nmine, 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);
+  int total = 0;
+  for (int p = 0; p < nprocs; ++p) {
+    displs[p] = total;
+    total += recvcounts[p];
+  }
+  all.resize(total);
+  if (total > 0)
+    MPI_Allgatherv(local.data(), nmine, MPI_DOUBLE, all.data(), recvcounts.data(), displs.data(),
+                   MPI_DOUBLE, world);
+}
+
+/* ----------------------------------------------------------------------
+   apply the events of all ranks in the order of (kind, tag_lo, tag_hi): every particle
+   sees its ruptures and then its new bridges sorted by the partner's ID
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::process_events()
+{
+  gather(events_local, events_all);
+  const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
+  if (nevents == 0) return;
+
+  std::vector<int> order(nevents);
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [this](int e) {
+    const double *rec = &events_all[EVENT_SIZE * e];
+    const int kind = (rec[0] == FORMATION) ? 1 : 0;
+    return std::make_tuple(kind, (tagint) rec[1], (tagint) rec[2]);
+  };
+  std::sort(order.begin(), order.end(), [&key](int a, int b) { return key(a) < key(b); });
+
+  const int nlocal = atom->nlocal;
+  auto local_index = [this, nlocal](tagint t) {
+    const int idx = atom->map(t);
+    return (idx >= 0 && idx < nlocal) ? idx : -1;
+  };
+
+  replies_local.clear();
+  bool any_formation = false;
+  for (int e : order) {
+    const double *rec = &events_all[EVENT_SIZE * e];
+    const auto lo = (tagint) rec[1], hi = (tagint) rec[2];
+    const int type_lo = (int) rec[8], type_hi = (int) rec[9];
+    const double n_lo[3] = {rec[3], rec[4], rec[5]};
+    const double n_hi[3] = {-rec[3], -rec[4], -rec[5]};
+    if (rec[0] == FORMATION) {
+      any_formation = true;
+      const int ilo = local_index(lo), ihi = local_index(hi);
+      if (ilo >= 0) {
+        const double c = cap_contribution(ilo, n_lo, rec[7]);
+        replies_local.insert(replies_local.end(), {(double) lo, (double) hi, 0.0, c});
+      }
+      if (ihi >= 0) {
+        const double c = cap_contribution(ihi, n_hi, rec[6]);
+        replies_local.insert(replies_local.end(), {(double) lo, (double) hi, 1.0, c});
+      }
+    } else {
+      set_bridge(lo, hi, 0.0, 0.0, true);
+      const int ilo = local_index(lo), ihi = local_index(hi);
+      if (ilo >= 0) deposit(ilo, n_lo, rec[6], params[type_lo][type_hi].theta_i);
+      if (ihi >= 0) deposit(ihi, n_hi, rec[7], params[type_hi][type_lo].theta_i);
+      nruptured += 1.0;
+      if (rec[0] > RUPTURE) nclipped += 1.0;
+    }
+  }
+  if (!any_formation) return;
+
+  // the owners' contributions go to every copy of the new bridge
+  gather(replies_local, replies_all);
+  std::map<std::pair<tagint, tagint>, std::pair<double, double>> bridges;
+  for (size_t m = 0; m < replies_all.size(); m += REPLY_SIZE) {
+    const double *rep = &replies_all[m];
+    auto &vol = bridges[{(tagint) rep[0], (tagint) rep[1]}];
+    if (rep[2] == 0.0)
+      vol.first = rep[3];
+    else
+      vol.second = rep[3];
+  }
+  for (const auto &b : bridges) {
+    set_bridge(b.first.first, b.first.second, b.second.first, b.second.second, false);
+    if (b.second.first + b.second.second > 0.0) nformed += 1.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   set the bridge liquid in every copy of pair (lo, hi) held by this rank;
+   zero_all: the bridge ruptured, clear the whole history and the touch flag
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_hi,
+                                    bool zero_all)
+{
+  const int nlocal = atom->nlocal;
+  tagint *tag = atom->tag;
+  for (const tagint self : {lo, hi}) {
+    const int i = atom->map(self);
+    if (i < 0 || i >= nlocal) continue;
+    const tagint other = (self == lo) ? hi : lo;
+    int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (tag[j] != other) continue;
+      double *history = &fix_history->firstvalue[i][size_history * jj];
+      if (zero_all) {
+        for (int k = 0; k < size_history; ++k) history[k] = 0.0;
+        fix_history->firstflag[i][jj] = 0;
+      } else {
+        history[granular_history] = c_lo;
+        history[granular_history + 1] = c_hi;
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   take the liquid for a new bridge from owned atom i, whose partner (radius r_partner)
+   lies in world direction n: the lattice points inside the Shi-McCarthy cap, or the cap's
+   share of a uniform film
+------------------------------------------------------------------------- */
+
+double PairGranularLiquid::cap_contribution(int i, const double *n_world, double r_partner)
+{
+  double *liq = AtomVecSphereLiquid::require(lmp, "pair granular/liquid")->get_liquid()[i];
+  const double ri = atom->radius[i];
+  if (!uses_lattice(atom->type[i])) {
+    const double fraction = GL::shi_mccarthy_fraction(ri, r_partner);
+    double taken = 0.0;
+    for (int k = 0; k < npoints; ++k) {
+      const double share = fraction * liq[k];
+      liq[k] -= share;
+      taken += share;
+    }
+    return taken;
+  }
+  double n_body[3];
+  GL::world_to_body(atom->quat[i], n_world, n_body);
+  return GL::take_lattice_contribution(*lattice, liq, n_body, ri, r_partner, scratch_indices);
+}
+
+/* ----------------------------------------------------------------------
+   return volume to owned atom i as a drop centred on world direction n
+   (film particles and perfectly wetting surfaces: spread over the whole surface)
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::deposit(int i, const double *n_world, double volume, double theta)
+{
+  if (!(volume > 0.0)) return;
+  double *liq = AtomVecSphereLiquid::require(lmp, "pair granular/liquid")->get_liquid()[i];
+  if (!uses_lattice(atom->type[i]) || !(theta > 0.0)) {
+    GL::spread_uniformly(volume, npoints, liq);
+    return;
+  }
+  const int itype = atom->type[i];
+  double n_body[3];
+  GL::world_to_body(atom->quat[i], n_world, n_body);
+  GL::deposit_drop(*lattice, n_body, atom->radius[i], theta, volume,
+                   static_cast<GL::DropShapeMode>(params[itype][itype].drop_mode), liq,
+                   scratch_indices, scratch_weights);
+}
+
+/* ----------------------------------------------------------------------
+   history transfer between the two atoms of a pair: the dry model's values change sign,
+   the bridge liquid (given by lower / higher ID, a symmetric quantity) does not
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::transfer_history(double *source, double *target, int, int)
+{
+  for (int k = 0; k < granular_history; ++k) target[k] = -source[k];
+  for (int k = granular_history; k < size_history; ++k) target[k] = source[k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::liquid_held()
+{
+  double local = 0.0;
+  if (list && fix_history && fix_history->firstvalue) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int jnum = list->numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = list->firstneigh[i][jj] & NEIGHMASK;
+        if (!is_master_copy(i, j)) continue;
+        const double *liq = &fix_history->firstvalue[i][size_history * jj + granular_history];
+        local += liq[0] + liq[1];
+      }
+    }
+  }
+  double all = 0.0;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::attribute_liquid(double *per_atom, Attribution how)
+{
+  if (how == ATTRIBUTE_NONE || !list || !fix_history || !fix_history->firstvalue) return;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  if (nall > nmax_attribution) {
+    memory->destroy(attribution);
+    nmax_attribution = atom->nmax;
+    memory->create(attribution, nmax_attribution, "pair:attribution");
+  }
+  for (int i = 0; i < nall; ++i) attribution[i] = 0.0;
+
+  tagint *tag = atom->tag;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double *liq = &fix_history->firstvalue[i][size_history * jj + granular_history];
+      const double vbridge = liq[0] + liq[1];
+      if (!(vbridge > 0.0)) continue;
+      const bool i_is_lo = tag[i] < tag[j];
+      double share_i, share_j;
+      if (how == ATTRIBUTE_HALF) {
+        share_i = share_j = 0.5 * vbridge;
+      } else {
+        share_i = i_is_lo ? liq[0] : liq[1];
+        share_j = i_is_lo ? liq[1] : liq[0];
+      }
+      // newton off: a pair with a ghost is held by both owners, each credits its own atom
+      attribution[i] += share_i;
+      if (newton_pair || j < nlocal) attribution[j] += share_j;
+    }
+  }
+  if (newton_pair) comm->reverse_comm(this);
+  for (int i = 0; i < nlocal; ++i) per_atom[i] += attribution[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairGranularLiquid::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int m = 0; m < n; ++m) buf[m] = attribution[first + m];
+  return n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::unpack_reverse_comm(int n, int *list_in, double *buf)
+{
+  for (int m = 0; m < n; ++m) attribution[list_in[m]] += buf[m];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::single(int i, int j, int itype, int jtype, double rsq,
+                                  double factor_coul, double factor_lj, double &fforce)
+{
+  PairGranular::single(i, j, itype, jtype, rsq, factor_coul, factor_lj, fforce);
+  svector[single_extra - 2] = svector[single_extra - 1] = 0.0;
+  if (factor_lj == 0.0 || !fix_history || !fix_history->firstvalue) return 0.0;
+
+  const int jnum = list->numneigh[i];
+  int *jlist = list->firstneigh[i];
+  int found = -1;
+  for (int jj = 0; jj < jnum; jj++)
+    if ((jlist[jj] & NEIGHMASK) == j) found = jj;
+  if (found < 0) return 0.0;
+  const double *liq = &fix_history->firstvalue[i][size_history * found + granular_history];
+  const double vbridge = liq[0] + liq[1];
+  if (!(vbridge > 0.0)) return 0.0;
+
+  const double r = sqrt(rsq);
+  const double gap = std::max(0.0, r - atom->radius[i] - atom->radius[j]);
+  const double fcap = capillary_force(params[itype][jtype], gap, vbridge, atom->radius[i],
+                                      atom->radius[j]);
+  fforce -= factor_lj * fcap / r;
+  svector[single_extra - 2] = vbridge;
+  svector[single_extra - 1] = fcap;
+  return 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::write_restart(FILE *fp)
+{
+  PairGranular::write_restart(fp);
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    fwrite(&wetting[i], sizeof(int), 1, fp);
+    for (int j = 1; j <= n; j++) fwrite(&params[i][j], sizeof(BridgeParams), 1, fp);
+  }
+  fwrite(&nformed, sizeof(double), 1, fp);
+  fwrite(&nruptured, sizeof(double), 1, fp);
+  fwrite(&nclipped, sizeof(double), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularLiquid::read_restart(FILE *fp)
+{
+  PairGranular::read_restart(fp);
+  allocate_liquid();
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    if (comm->me == 0) {
+      utils::sfread(FLERR, &wetting[i], sizeof(int), 1, fp, nullptr, error);
+      for (int j = 1; j <= n; j++)
+        utils::sfread(FLERR, &params[i][j], sizeof(BridgeParams), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&wetting[i], 1, MPI_INT, 0, world);
+    MPI_Bcast(&params[i][1], n * sizeof(BridgeParams), MPI_BYTE, 0, world);
+  }
+  double counters[3];
+  if (comm->me == 0) utils::sfread(FLERR, counters, sizeof(double), 3, fp, nullptr, error);
+  MPI_Bcast(counters, 3, MPI_DOUBLE, 0, world);
+  nformed = counters[0];
+  nruptured = counters[1];
+  nclipped = counters[2];
+  // mixed pairs are mixed again at init, with the settings of their types
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++)
+      if (params[i][j].set == 2) params[i][j].set = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::memory_usage()
+{
+  double bytes = PairGranular::memory_usage();
+  bytes += (double) nmax_attribution * sizeof(double);
+  bytes += (double) (events_all.capacity() + replies_all.capacity()) * sizeof(double);
+  return bytes;
+}

@@ -1,0 +1,104 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(granular/liquid,PairGranularLiquid);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_GRANULAR_LIQUID_H
+#define LMP_PAIR_GRANULAR_LIQUID_H
+
+#include "liquid_holder.h"
+#include "pair_granular.h"
+
+#include <memory>
+#include <vector>
+
+namespace GranularLiquid {
+class FibonacciLattice;
+}
+
+namespace LAMMPS_NS {
+
+class PairGranularLiquid : public PairGranular, public LiquidHolder {
+ public:
+  PairGranularLiquid(class LAMMPS *);
+  ~PairGranularLiquid() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *, int, int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  double liquid_held() override;
+  void attribute_liquid(double *, Attribution) override;
+
+  // liquid-bridge model of one type pair (i = first type of the pair)
+  struct BridgeParams {
+    int set;                   // 1 if given by pair_coeff, 2 if mixed, 0 if not defined
+    int wet;                   // 0 = "liquid none": this pair never forms bridges
+    int force_law;             // GranularLiquid::ForceLaw
+    int mikami_coefficients;   // GranularLiquid::MikamiCoefficients
+    int angle_combination;     // GranularLiquid::AngleCombination
+    int rupture_law;           // GranularLiquid::RuptureLaw
+    int transfer_rule;         // GranularLiquid::TransferRule
+    int drop_mode;             // GranularLiquid::DropShapeMode
+    double surface_tension;    // gamma (force/length)
+    double theta_i, theta_j;   // contact angles of the surfaces of types i and j (radians)
+    double max_volume;         // largest bridge volume the neighbor cutoff covers (< 0: auto)
+  };
+
+ protected:
+  enum { WETTING_DEFAULT, WETTING_FILM, WETTING_LATTICE };
+  static constexpr int LIQUID_SLOTS = 2;    // bridge liquid given by the lower / higher tag
+
+  BridgeParams **params;
+  int *wetting;                 // per type: film or lattice
+  int granular_history;         // history values of the dry contact model (before ours)
+  int npoints;                  // lattice points per particle
+  std::unique_ptr<GranularLiquid::FibonacciLattice> lattice;
+  double *max_liquid_type;      // largest liquid on one particle, per type, at init
+
+  // counters: since the pair style was defined (global, identical on all ranks)
+  double nformed, nruptured, nclipped;
+
+  // event records gathered from all ranks each step something happens
+  std::vector<double> events_local, events_all, replies_local, replies_all;
+  std::vector<int> scratch_indices;
+  std::vector<double> scratch_weights;
+  std::vector<int> recvcounts, displs;
+  double *attribution;          // per-atom scratch for attribute_liquid()
+  int nmax_attribution;
+
+  void allocate_liquid();
+  void parse_liquid(int, char **, int, int, int, int, int);
+  bool uses_lattice(int type) const;
+  double cap_contribution(int i, const double *n_world, double r_partner);
+  void deposit(int i, const double *n_world, double volume, double theta);
+  double capillary_force(const BridgeParams &, double gap, double volume, double ri,
+                         double rj) const;
+  double rupture_distance(const BridgeParams &, double volume, double ri, double rj) const;
+  void gather(std::vector<double> &local, std::vector<double> &all);
+  void process_events();
+  void set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
+  bool is_master_copy(int i, int j) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -32,7 +32,7 @@ constexpr int MAX_ROOT_ITERATIONS = 80;
 constexpr int MAX_BRACKET_STEPS = 40;
 
 // neck-radius scan that brackets the rupture point: yn = SCAN_START * V^(1/3) * SCAN_RATIO^k
-constexpr double SCAN_START = 0.07;
+constexpr double SCAN_START = 0.12;    // measured rupture necks: yn_c / V^(1/3) >= 0.237
 constexpr double SCAN_RATIO = 1.3;
 constexpr int MAX_SCAN_POINTS = 48;
 constexpr double MAX_NECK_RADIUS = 3.0;
@@ -314,6 +314,11 @@ Shot shoot(const Params &p, double yn, double kappa)
   return shot;
 }
 
+inline double neck_q(const Shot &s)
+{
+  return -std::log(1.0 - s.kappa * s.yn);
+}
+
 // curvature of the neck from q = ln(rho / yn), rho = meridional radius of curvature at the neck;
 // q in (-inf, inf) maps onto every neck (kappa < 1/yn)
 inline double neck_kappa(double yn, double q)
@@ -339,7 +344,8 @@ class ConstantVolumeBranch {
   bool find_rupture();
   bool find_contact();
   // stable profile at 0 < S < S_c; yn_lo / yn_hi narrow the search (from a previous node)
-  bool at_separation(double separation, Shot &shot, double yn_lo, double yn_hi);
+  bool at_separation(double separation, Shot &shot, double yn_lo, double yn_hi,
+                     const Shot *lo_shot = nullptr);
 
   Params p;
   const double volume;
@@ -403,7 +409,9 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
 
   // secant steps from the warm start until the root is bracketed
   // V grows with q on the first-root sheet and falls with q on a second-root sheet
-  const double first_step = (failure_sign > 0) ? 0.05 : 0.002;
+  // with a good warm start |ln V/V_target| is small and so is the step to the root
+  const double max_step = (failure_sign > 0) ? 0.05 : 0.002;
+  const double first_step = std::min(max_step, std::max(1e-6, 0.5 * std::fabs(ra.value)));
   double qb = qa - ra.sign * failure_sign * first_step;
   Residual rb = evaluate(qb, sb);
   int k = 0;
@@ -447,7 +455,9 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
       return true;
     }
     const double lo = std::min(qa, qb), hi = std::max(qa, qb);
-    if (hi - lo < 1e-14 * (1.0 + std::fabs(qa))) {
+    // closing in on the edge where shots fail, with the volume still off: no root here
+    const double q_resolution = (va && vb) ? 1e-14 : 1e-10;
+    if (hi - lo < q_resolution * (1.0 + std::fabs(qa))) {
       // converged in q; accept if the volume is close (kink of V(q) otherwise)
       const bool use_b = vb && (!va || std::fabs(fb) < std::fabs(fa));
       if (use_b && std::fabs(fb) < 1e-9) {
@@ -649,15 +659,20 @@ double ConstantVolumeBranch::maximise_separation(double a, double b, double c, d
 // towards smaller necks up to its maximum
 bool ConstantVolumeBranch::continue_rupture(double yn_end, double s_end, double q_end)
 {
-  static constexpr double STEP = 0.985;
+  static constexpr double FIRST_STEP = 0.985;    // find the start of the sheet
+  static constexpr double STEP = 0.96;           // then walk along it
   static constexpr int MAX_STEPS = 150;
   static constexpr int MAX_MISSES = 8;    // the continuation starts close to yn_end
   double yn_prev2 = 0.0, yn_prev = 0.0, s_prev = 0.0, yn = yn_end;
+  double q_prev = q_end, q_prev2 = q_end;
   int found = 0;
   q_guess = q_end;
   Shot s;
   for (int k = 0; k < MAX_STEPS; ++k) {
-    yn *= STEP;
+    const double yn_last = yn;
+    yn *= (found == 0) ? FIRST_STEP : STEP;
+    // the band of q is narrow: extrapolate the warm start along the sheet
+    if (found >= 2) q_guess = q_prev + (q_prev - q_prev2) * (yn - yn_last) / (yn_prev - yn_prev2);
     if (!at_neck(yn, s)) {
       if (found == 0 && k < MAX_MISSES) {
         q_guess = q_end;
@@ -670,7 +685,7 @@ bool ConstantVolumeBranch::continue_rupture(double yn_end, double s_end, double 
       yn_branch_start = yn;
     }
     if (found > 0 && s.separation < s_prev) {
-      const double upper = (found >= 2) ? yn_prev2 : yn_prev / STEP;
+      const double upper = (found >= 2) ? yn_prev2 : yn_prev / FIRST_STEP;
       if (!take_maximum(maximise_separation(yn, yn_prev, upper, s_prev))) return false;
       rupture_at_branch_end = false;
       return true;
@@ -679,6 +694,8 @@ bool ConstantVolumeBranch::continue_rupture(double yn_end, double s_end, double 
     yn_prev2 = yn_prev;
     yn_prev = yn;
     s_prev = s.separation;
+    q_prev2 = q_prev;
+    q_prev = neck_q(s);
   }
   if (found == 0) return false;
   // S still rising where this sheet ends too: report its last point as a lower bound
@@ -726,13 +743,16 @@ bool ConstantVolumeBranch::find_contact()
   return false;
 }
 
-bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double yn_lo, double yn_hi)
+bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double yn_lo, double yn_hi,
+                                         const Shot *lo_shot)
 {
   // S(yn) - S is positive at yn_lo (towards rupture) and negative at yn_hi (towards contact)
   double a = yn_lo, b = yn_hi;
   Shot sa, sb, sc;
   if (a == yn_rupture) {
     sa = rupture;    // may sit on the very edge of the branch: do not solve it again
+  } else if (lo_shot && lo_shot->ok && lo_shot->yn == yn_lo) {
+    sa = *lo_shot;
   } else {
     // close to the edge of the branch the inner solve can miss: step towards contact
     bool ok = at_neck(a, sa);
@@ -760,16 +780,21 @@ bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double y
   for (int it = 0; it < MAX_ROOT_ITERATIONS; ++it) {
     double c = b - fb * (b - a) / (fb - fa);
     if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
+    // warm start of the inner solve: q interpolated between the bracket ends
+    const double qa = neck_q(sa), qb = neck_q(sb);
+    q_guess = qa + (qb - qa) * (c - a) / (b - a);
     if (!at_neck(c, sc)) return false;
     const double fc = sc.separation - separation;
     if ((fc < 0.0) != (fb < 0.0)) {
       a = b;
       fa = fb;
+      sa = sb;
     } else {
       fa *= 0.5;
     }
     b = c;
     fb = fc;
+    sb = sc;
     if (std::fabs(fc) < 1e-12 * (separation + yn_hi) || std::fabs(b - a) < 1e-13 * c) {
       shot = sc;
       return true;
@@ -792,13 +817,12 @@ class BridgeSolution {
   bool find_rupture_and_contact()
   {
     if (!first.find_rupture() || !first.find_contact()) return false;
-    if (!first.rupture_at_branch_end) return true;
-    const double q_end = -std::log(1.0 - first.rupture.kappa * first.rupture.yn);
+    // a plane ends its branch at its own tangency (psi reaching 90 deg - theta at a maximum);
+    // the reference solver stops there as well, so there is nothing to continue
+    if (!first.rupture_at_branch_end || first.p.plane) return true;
+    const double q_end = neck_q(first.rupture);
     static constexpr int SHEETS[3][2] = {{1, 1}, {1, 0}, {0, 1}};
     for (const auto &sheet : SHEETS) {
-      // a plane has its own second root (psi passing 90 deg - theta twice); the reference
-      // solver stops at that tangency and so do we (S_c then flagged as at the branch end)
-      if (first.p.plane && sheet[1]) continue;
       second.p = first.p;
       second.p.skip_i = sheet[0];
       second.p.skip_j = sheet[1];
@@ -824,22 +848,25 @@ class BridgeSolution {
   {
     if (extended && separation > first.rupture.separation) {
       double lo = (yn_done_second && *yn_done_second > 0.0) ? *yn_done_second : second.yn_rupture;
-      if (second.at_separation(separation, shot, lo, second.yn_branch_start)) {
+      if (second.at_separation(separation, shot, lo, second.yn_branch_start, &last_second)) {
         if (yn_done_second) *yn_done_second = shot.yn;
+        last_second = shot;
         return true;
       }
       // in the sliver between the two branch ends
       return second.at_neck(second.yn_branch_start, shot);
     }
     double lo = (yn_done_first && *yn_done_first > 0.0) ? *yn_done_first : first.yn_rupture;
-    if (!first.at_separation(separation, shot, lo, first.yn_contact)) return false;
+    if (!first.at_separation(separation, shot, lo, first.yn_contact, &last_first)) return false;
     if (yn_done_first) *yn_done_first = shot.yn;
+    last_first = shot;
     return true;
   }
 
  private:
   ConstantVolumeBranch first, second;
   bool extended = false;
+  Shot last_first, last_second;    // the previous point of a walk towards contact
 };
 
 YoungLaplaceState make_state(const Shot &shot, double volume)

@@ -141,7 +141,11 @@ TableStatus BridgeTable::rupture_distance_reduced(double volume, double &separat
 {
   separation_out = 0.0;
   if (!(volume > 0.0)) return TableStatus::VOLUME_BELOW_RANGE;
-  const double t = (std::log(volume) - log_vmin) / dlog_v;
+  return rupture_at(volume, (std::log(volume) - log_vmin) / dlog_v, separation_out);
+}
+
+TableStatus BridgeTable::rupture_at(double volume, double t, double &separation_out) const
+{
   if (t > nvol - 1 + RANGE_SLACK) return TableStatus::VOLUME_ABOVE_RANGE;
   if (t < 0.0) {
     // small-volume scaling S_c ~ V^(1/3) from the first node
@@ -155,12 +159,13 @@ TableStatus BridgeTable::rupture_distance_reduced(double volume, double &separat
 TableStatus BridgeTable::force_reduced(double volume, double separation, double &force_out) const
 {
   force_out = 0.0;
-  double sc;
-  const TableStatus range = rupture_distance_reduced(volume, sc);
+  if (!(volume > 0.0)) return TableStatus::VOLUME_BELOW_RANGE;
+  double tv = (std::log(volume) - log_vmin) / dlog_v;
+  double sc = 0.0;
+  const TableStatus range = rupture_at(volume, tv, sc);
   if (range == TableStatus::VOLUME_ABOVE_RANGE || !(sc > 0.0)) return range;
   if (separation >= sc) return TableStatus::RUPTURED;
   double s = (separation > 0.0) ? separation / sc : 0.0;
-  double tv = (std::log(volume) - log_vmin) / dlog_v;
   if (tv < 0.0) {
     // small volumes: near contact the force depends on S sqrt(R/V) (Derjaguin regime), so
     // evaluate the first node at S sqrt(Vmin/V), capped at its rupture point

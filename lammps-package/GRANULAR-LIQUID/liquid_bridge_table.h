@@ -83,6 +83,8 @@ class BridgeTable {
   std::vector<double> fraction;      // [ivol]
 
   double interpolate_volume(const std::vector<double> &column, double t) const;
+  // S_c at grid coordinate t = (ln V - ln Vmin) / d ln V
+  TableStatus rupture_at(double volume, double t, double &separation_out) const;
 };
 
 }    // namespace GranularLiquid

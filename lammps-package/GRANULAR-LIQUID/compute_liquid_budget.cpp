@@ -106,6 +106,8 @@ void ComputeLiquidBudget::update_holders()
 void ComputeLiquidBudget::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  // fixes may have been added since init(), and Python may invoke the compute before a run
+  update_holders();
   auto *avec = AtomVecSphereLiquid::require(lmp, "compute liquid/budget");
   const int npoints = avec->get_npoints();
   double **liquid = avec->get_liquid();

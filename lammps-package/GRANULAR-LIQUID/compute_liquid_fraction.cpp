@@ -28,8 +28,8 @@ enum { FRACTION, GROUP_LIQUID, ALL_LIQUID, NRESULT };
 ------------------------------------------------------------------------- */
 
 ComputeLiquidFraction::ComputeLiquidFraction(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), attribution(LiquidHolder::ATTRIBUTE_HALF), result(nullptr),
-    nmax(0), attributed(nullptr)
+    Compute(lmp, narg, arg), attribution(LiquidHolder::ATTRIBUTE_HALF), result(nullptr), nmax(0),
+    attributed(nullptr)
 {
   AtomVecSphereLiquid::require(lmp, "compute liquid/fraction");
 

@@ -43,8 +43,8 @@ ComputeLiquidOccupancy::ComputeLiquidOccupancy(LAMMPS *lmp, int narg, char **arg
         utils::missing_cmd_args(FLERR, "compute liquid/occupancy threshold", error);
       threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (threshold < 0.0 || threshold >= 1.0)
-        error->all(FLERR, iarg + 1,
-                   "compute liquid/occupancy: threshold must be in [0, 1), got {}", arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "compute liquid/occupancy: threshold must be in [0, 1), got {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, iarg, "compute liquid/occupancy: unknown keyword {}", arg[iarg]);
@@ -85,8 +85,7 @@ void ComputeLiquidOccupancy::init()
 
 /* ---------------------------------------------------------------------- */
 
-int ComputeLiquidOccupancy::occupied_points(int i, const double *const *liquid,
-                                            int npoints) const
+int ComputeLiquidOccupancy::occupied_points(int i, const double *const *liquid, int npoints) const
 {
   const double r = atom->radius[i];
   const double limit = threshold * MY_4PI3 * r * r * r;

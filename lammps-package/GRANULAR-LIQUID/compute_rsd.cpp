@@ -76,8 +76,7 @@ ComputeRSD::ComputeRSD(LAMMPS *lmp, int narg, char **arg) :
                  arg[iarg + 1]);
     sample_radius = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
     if (sample_radius <= 0.0)
-      error->all(FLERR, iarg + 2, "compute rsd: sample radius must be > 0, got {}",
-                 arg[iarg + 2]);
+      error->all(FLERR, iarg + 2, "compute rsd: sample radius must be > 0, got {}", arg[iarg + 2]);
     random_region = arg[iarg + 3];
     seed = utils::inumeric(FLERR, arg[iarg + 4], false, lmp);
     if (seed <= 0)
@@ -100,8 +99,10 @@ ComputeRSD::ComputeRSD(LAMMPS *lmp, int narg, char **arg) :
     for (int k = 0; k < nreg; ++k) {
       const char *rid = arg[iarg + 2 + k];
       if (!domain->get_region_by_id(rid))
-        error->all(FLERR, iarg + 2 + k, "compute rsd: sample region ID must be an existing "
-                   "region, got {}", rid);
+        error->all(FLERR, iarg + 2 + k,
+                   "compute rsd: sample region ID must be an existing "
+                   "region, got {}",
+                   rid);
       region_ids.emplace_back(rid);
     }
     iarg += 2 + nreg;
@@ -122,8 +123,10 @@ ComputeRSD::ComputeRSD(LAMMPS *lmp, int narg, char **arg) :
         auto_min_count = false;
         min_count = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
         if (min_count < 1)
-          error->all(FLERR, iarg + 1, "compute rsd: min_count must be an integer >= 1 or "
-                     "'paper', got {}", arg[iarg + 1]);
+          error->all(FLERR, iarg + 1,
+                     "compute rsd: min_count must be an integer >= 1 or "
+                     "'paper', got {}",
+                     arg[iarg + 1]);
       }
       iarg += 2;
     } else if (strcmp(arg[iarg], "loading") == 0) {
@@ -223,8 +226,10 @@ void ComputeRSD::place_random_samples(const char *region_id, int seed, int maxtr
     error->all(FLERR, 8, "compute rsd: sample region ID must be an existing region, got {}",
                region_id);
   if (region->dynamic_check())
-    error->all(FLERR, 8, "compute rsd: region {} for random samples must not move or change "
-               "shape (the samples stay where they were drawn)", region_id);
+    error->all(FLERR, 8,
+               "compute rsd: region {} for random samples must not move or change "
+               "shape (the samples stay where they were drawn)",
+               region_id);
   if (domain->dimension != 3)
     error->all(FLERR, "compute rsd: random spherical samples need a 3d simulation");
 
@@ -241,8 +246,10 @@ void ComputeRSD::place_random_samples(const char *region_id, int seed, int maxtr
   double smallest = hi[0] - lo[0];
   for (int d = 1; d < 3; ++d) smallest = std::min(smallest, hi[d] - lo[d]);
   if (2.0 * sample_radius > smallest)
-    error->all(FLERR, 7, "compute rsd: sample radius must be at most half the smallest extent "
-               "{} of region {} inside the box, got {}", smallest, region_id, sample_radius);
+    error->all(FLERR, 7,
+               "compute rsd: sample radius must be at most half the smallest extent "
+               "{} of region {} inside the box, got {}",
+               smallest, region_id, sample_radius);
 
   // directions to the 6 faces, 12 edges and 8 corners of a cube, normalised
   std::vector<double> probes;
@@ -290,14 +297,17 @@ void ComputeRSD::place_random_samples(const char *region_id, int seed, int maxtr
     placed++;
   }
   if (placed < nrandom)
-    error->all(FLERR, 6, "compute rsd: could place only {} of {} non-overlapping sample spheres "
+    error->all(FLERR, 6,
+               "compute rsd: could place only {} of {} non-overlapping sample spheres "
                "of radius {} inside region {} in {} tries: number of samples must be smaller, or "
                "the radius, or use keyword overlap yes or a larger maxtry",
                placed, nrandom, r, region_id, tries);
 
   if (comm->me == 0)
-    utils::logmesg(lmp, "compute rsd {}: placed {} sample spheres of radius {} in region {} "
-                   "({} candidate centres)\n", id, placed, r, region_id, tries);
+    utils::logmesg(lmp,
+                   "compute rsd {}: placed {} sample spheres of radius {} in region {} "
+                   "({} candidate centres)\n",
+                   id, placed, r, region_id, tries);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -329,19 +339,30 @@ void ComputeRSD::init()
                group->names[igroup]);
   if (density > 0.0) AtomVecSphereLiquid::require(lmp, "compute rsd keyword loading");
 
+  lookup_samples();
+}
+
+/* ----------------------------------------------------------------------
+   find the chunk compute or the sample regions by ID: at init() and, if the compute is
+   invoked before any run (e.g. from Python), at the first invocation
+------------------------------------------------------------------------- */
+
+void ComputeRSD::lookup_samples()
+{
   if (sample_style == CHUNK) {
     auto *compute = modify->get_compute_by_id(chunk_id);
     cchunk = dynamic_cast<ComputeChunkAtom *>(compute);
     if (!cchunk)
-      error->all(FLERR, Error::NOLASTLINE, "compute rsd: chunk ID must be a compute chunk/atom, "
-                 "got {}", chunk_id);
+      error->all(FLERR, Error::NOLASTLINE,
+                 "compute rsd: chunk ID must be a compute chunk/atom, "
+                 "got {}",
+                 chunk_id);
   } else if (sample_style == REGIONS) {
     regions.clear();
     for (const auto &rid : region_ids) {
       auto *region = domain->get_region_by_id(rid);
       if (!region)
-        error->all(FLERR, Error::NOLASTLINE, "compute rsd: sample region {} no longer exists",
-                   rid);
+        error->all(FLERR, Error::NOLASTLINE, "compute rsd: sample region {} no longer exists", rid);
       regions.push_back(region);
     }
   }
@@ -365,6 +386,9 @@ void ComputeRSD::assign(int sample, int i, const double *liquid_volume)
 
 void ComputeRSD::count_samples()
 {
+  if ((sample_style == CHUNK && !cchunk) ||
+      (sample_style == REGIONS && regions.size() != region_ids.size()))
+    lookup_samples();
   if (sample_style == CHUNK) {
     nsamples = cchunk->setup_chunks();
     if (nsamples < 1)
@@ -394,8 +418,7 @@ void ComputeRSD::count_samples()
     for (int i = 0; i < nlocal; ++i) attributed[i] = 0.0;
     if (attribution != LiquidHolder::ATTRIBUTE_NONE)
       for (const auto &h : ComputeLiquidBudget::find_holders(lmp))
-        h.holder->attribute_liquid(attributed,
-                                   static_cast<LiquidHolder::Attribution>(attribution));
+        h.holder->attribute_liquid(attributed, static_cast<LiquidHolder::Attribution>(attribution));
     for (int i = 0; i < nlocal; ++i)
       for (int k = 0; k < npoints; ++k) attributed[i] += liquid[i][k];
     liquid_volume = attributed;
@@ -468,7 +491,8 @@ void ComputeRSD::compute_vector()
     row[COL_Z] = static_cast<double>(z);
     row[COL_USED] = used ? 1.0 : 0.0;
     row[COL_LOADING] = loading;
-    for (int d = 0; d < 3; ++d) row[COL_X + d] = (sample_style == RANDOM) ? centres[3 * s + d] : 0.0;
+    for (int d = 0; d < 3; ++d)
+      row[COL_X + d] = (sample_style == RANDOM) ? centres[3 * s + d] : 0.0;
 
     if (!used) continue;
     nused++;

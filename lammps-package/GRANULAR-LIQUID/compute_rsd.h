@@ -30,13 +30,13 @@ class ComputeRSD : public Compute {
   double memory_usage() override;
 
  private:
-  int sample_style;            // RANDOM, CHUNK or REGIONS
-  int component_bit;           // group bit of the component (the additive)
+  int sample_style;     // RANDOM, CHUNK or REGIONS
+  int component_bit;    // group bit of the component (the additive)
   std::string component_name;
   double q_target;
-  bigint min_count;            // samples with fewer particles are excluded
-  double density;              // liquid density for the per-sample loading, <= 0: no loading
-  int attribution;             // LiquidHolder::Attribution of bridge liquid in the loading
+  bigint min_count;    // samples with fewer particles are excluded
+  double density;      // liquid density for the per-sample loading, <= 0: no loading
+  int attribution;     // LiquidHolder::Attribution of bridge liquid in the loading
 
   // RANDOM: fixed sample spheres drawn once at construction
   int nrandom;
@@ -58,6 +58,7 @@ class ComputeRSD : public Compute {
   double *attributed;
 
   void place_random_samples(const char *region_id, int seed, int maxtry, bool overlap);
+  void lookup_samples();
   void grow_samples(int);
   void count_samples();
   void assign(int sample, int i, const double *liquid_volume);

@@ -88,8 +88,8 @@ class ComputesTest : public LAMMPSTest {
     command("atom_style sphere/liquid " + std::to_string(npoints));
     command("atom_modify map array");
     command("boundary f f f");
-    command(fmt::format("region box block 0 {} 0 {} 0 {}", nx * SPACING, ny * SPACING,
-                        nz * SPACING));
+    command(
+        fmt::format("region box block 0 {} 0 {} 0 {}", nx * SPACING, ny * SPACING, nz * SPACING));
     command("create_box 2 box");
     command(fmt::format("lattice sc {} origin 0.5 0.5 0.5", SPACING));
     command("create_atoms 1 box");
@@ -212,10 +212,14 @@ TEST_F(ComputesTest, RegionSamplesGiveExactRsd)
 TEST_F(ComputesTest, UnequalSamplesUseMeanInverseZ)
 {
   make_lattice(6, 2, 5);
-  retype(ids_where([](double x, double, double) { return x < 1.5 * SPACING; }));
+  retype(ids_where([](double x, double, double) {
+    return x < 1.5 * SPACING;
+  }));
   BEGIN_HIDE_OUTPUT();
-  command(fmt::format("region a block 0 {} EDGE EDGE EDGE EDGE units box", 2 * SPACING));    // 20 beads
-  command(fmt::format("region b block {} {} EDGE EDGE EDGE EDGE units box", 2 * SPACING, 6 * SPACING));
+  command(
+      fmt::format("region a block 0 {} EDGE EDGE EDGE EDGE units box", 2 * SPACING));    // 20 beads
+  command(
+      fmt::format("region b block {} {} EDGE EDGE EDGE EDGE units box", 2 * SPACING, 6 * SPACING));
   command("compute r all rsd additive 0.5 regions 2 a b");
   END_HIDE_OUTPUT();
   run0();
@@ -230,12 +234,15 @@ TEST_F(ComputesTest, UnequalSamplesUseMeanInverseZ)
 TEST_F(ComputesTest, SegregatedBedGivesRsdOne)
 {
   make_lattice(8, 4, 4);
-  retype(ids_where([](double x, double, double) { return x < 4 * SPACING; }));
+  retype(ids_where([](double x, double, double) {
+    return x < 4 * SPACING;
+  }));
   BEGIN_HIDE_OUTPUT();
   command(fmt::format("compute bins all chunk/atom bin/1d x lower {} units box", SPACING));
   command("compute r all rsd additive 0.5 chunk bins");
   command(fmt::format("region left block 0 {} EDGE EDGE EDGE EDGE units box", 4 * SPACING));
-  command(fmt::format("region right block {} {} EDGE EDGE EDGE EDGE units box", 4 * SPACING, 8 * SPACING));
+  command(fmt::format("region right block {} {} EDGE EDGE EDGE EDGE units box", 4 * SPACING,
+                      8 * SPACING));
   command("compute halves all rsd additive 0.5 regions 2 left right");
   END_HIDE_OUTPUT();
   run0();
@@ -283,13 +290,15 @@ TEST_F(ComputesTest, RandomSpheresCountTheBeadsInside)
     for (int t = 0; t < s; ++t) {
       double dsq = 0.0;
       for (int d = 0; d < 3; ++d)
-        dsq += (row[COL_X + d] - c->array[t][COL_X + d]) * (row[COL_X + d] - c->array[t][COL_X + d]);
+        dsq +=
+            (row[COL_X + d] - c->array[t][COL_X + d]) * (row[COL_X + d] - c->array[t][COL_X + d]);
       EXPECT_GE(dsq, 4 * r * r) << "samples " << s << " and " << t << " overlap";
     }
     int z = 0, zc = 0;
     for (int i = 0; i < atom->nlocal; ++i) {
       double dsq = 0.0;
-      for (int d = 0; d < 3; ++d) dsq += (atom->x[i][d] - row[COL_X + d]) * (atom->x[i][d] - row[COL_X + d]);
+      for (int d = 0; d < 3; ++d)
+        dsq += (atom->x[i][d] - row[COL_X + d]) * (atom->x[i][d] - row[COL_X + d]);
       if (dsq <= r * r) {
         z++;
         if (atom->type[i] == 2) zc++;
@@ -408,7 +417,9 @@ TEST_F(ComputesTest, SampleLoadingOfThePaperCase)
 TEST_F(ComputesTest, LoadingHistogramRecipe)
 {
   make_lattice(4, 4, 4);
-  retype(ids_where([](double x, double, double) { return x > 2 * SPACING; }));
+  retype(ids_where([](double x, double, double) {
+    return x > 2 * SPACING;
+  }));
   BEGIN_HIDE_OUTPUT();
   command("variable low atom x<0.006");
   command("group lowx variable low");
@@ -434,7 +445,9 @@ TEST_F(ComputesTest, LoadingHistogramRecipe)
 TEST_F(ComputesTest, OccupancyOfHandSetLiquid)
 {
   make_lattice(4, 4, 4);
-  retype(ids_where([](double x, double, double) { return x > 2 * SPACING; }));
+  retype(ids_where([](double x, double, double) {
+    return x > 2 * SPACING;
+  }));
   BEGIN_HIDE_OUTPUT();
   command("variable odd atom (id%2)==1");
   command("group odd variable odd");
@@ -489,9 +502,15 @@ TEST_F(ComputesTest, OccupancyOfHandSetLiquid)
 TEST_F(ComputesTest, FractionAndBudgetWithHolders)
 {
   make_lattice(4, 4, 4);
-  retype(ids_where([](double x, double, double) { return x > 2 * SPACING; }));
-  const auto additive_ids = ids_where([](double x, double, double) { return x > 2 * SPACING; });
-  const auto filler_ids = ids_where([](double x, double, double) { return x < 2 * SPACING; });
+  retype(ids_where([](double x, double, double) {
+    return x > 2 * SPACING;
+  }));
+  const auto additive_ids = ids_where([](double x, double, double) {
+    return x > 2 * SPACING;
+  });
+  const auto filler_ids = ids_where([](double x, double, double) {
+    return x < 2 * SPACING;
+  });
   const double v_filler = 3e-10, v_additive = 2e-11;
   const double c1 = 3e-12, c2 = 1e-12, reservoir = 5e-12;
   BEGIN_HIDE_OUTPUT();
@@ -536,7 +555,9 @@ TEST_F(ComputesTest, FractionAndBudgetWithHolders)
 TEST_F(ComputesTest, ComputesDoNotChangeTheLiquid)
 {
   make_lattice(4, 4, 4);
-  retype(ids_where([](double x, double, double) { return x > 2 * SPACING; }));
+  retype(ids_where([](double x, double, double) {
+    return x > 2 * SPACING;
+  }));
   BEGIN_HIDE_OUTPUT();
   command("set_liquid filler mass_fraction 0.05 density 1000");
   command("set_liquid additive volume 1e-12 cap 0 1 0 30");
@@ -559,7 +580,9 @@ TEST_F(ComputesTest, ComputesDoNotChangeTheLiquid)
 TEST_F(ComputesTest, BadInputGivesClearErrors)
 {
   make_lattice(4, 4, 4);
-  retype(ids_where([](double x, double, double) { return x > 2 * SPACING; }));
+  retype(ids_where([](double x, double, double) {
+    return x > 2 * SPACING;
+  }));
   BEGIN_HIDE_OUTPUT();
   command("region inner block 0.001 0.007 0.001 0.007 0.001 0.007 units box");
   command("region whole block EDGE EDGE EDGE EDGE EDGE EDGE units box");

@@ -168,7 +168,8 @@ class ComputeInvariance(unittest.TestCase):
             self.assertEqual(len(with_computes), 512)
             self.assertEqual(with_computes.keys(), without.keys())
             for atom_id, row in without.items():
-                self.assertEqual(with_computes[atom_id], row, "atom %d, %d ranks" % (atom_id, nprocs))
+                self.assertEqual(with_computes[atom_id], row,
+                                 "atom %d, %d ranks" % (atom_id, nprocs))
 
 
 if __name__ == "__main__":

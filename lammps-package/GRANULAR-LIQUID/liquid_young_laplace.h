@@ -78,7 +78,8 @@ class YoungLaplaceBridge {
 
   // dimensional wrappers (lengths in the unit of the radii, gamma in force/length)
   // capillary force (attractive > 0); 0 with status RUPTURED for S >= S_c
-  double force(double volume, double separation, double gamma, BridgeStatus *status = nullptr) const;
+  double force(double volume, double separation, double gamma,
+               BridgeStatus *status = nullptr) const;
   // rupture distance S_c; 0 with status NO_SOLUTION on failure
   double rupture_distance(double volume, BridgeStatus *status = nullptr) const;
   // fraction of V on sphere i's side of the neck at S = S_c; -1 with NO_SOLUTION on failure

@@ -208,7 +208,8 @@ TEST(YoungLaplace, AsymmetricGrid)
     const double e_sc = rel(rup.separation, r.sc);
     const double e_frac = rel(rup.state.neck_fraction_i, r.frac);
     EXPECT_LT(e_sc, SOLVER_TOLERANCE) << r.ratio << " " << r.thi << "/" << r.thj << " " << r.volume;
-    EXPECT_LT(e_frac, SOLVER_TOLERANCE) << r.ratio << " " << r.thi << "/" << r.thj << " " << r.volume;
+    EXPECT_LT(e_frac, SOLVER_TOLERANCE)
+        << r.ratio << " " << r.thi << "/" << r.thj << " " << r.volume;
     EXPECT_NEAR(rup.state.beta_i, r.bi, 2e-3 * r.bi + 1e-4);
     EXPECT_NEAR(rup.state.beta_j, r.bj, 2e-3 * r.bj + 1e-4);
     worst_sc = std::max(worst_sc, e_sc);
@@ -258,8 +259,8 @@ TEST(YoungLaplace, ForceDecreasesWithSeparation)
   for (const auto &b : cases) {
     for (double v : {1e-4, 1e-2}) {
       std::vector<YoungLaplaceState> st(fractions.size());
-      const YoungLaplaceRupture rup =
-          b.solve_branch_reduced(v, static_cast<int>(fractions.size()), fractions.data(), st.data());
+      const YoungLaplaceRupture rup = b.solve_branch_reduced(
+          v, static_cast<int>(fractions.size()), fractions.data(), st.data());
       ASSERT_EQ(rup.status, BridgeStatus::OK);
       for (size_t k = 0; k < st.size(); ++k) {
         ASSERT_EQ(st[k].status, BridgeStatus::OK);
@@ -319,7 +320,8 @@ TEST(YoungLaplace, SwapSymmetry)
     const YoungLaplaceBridge sd = bd.swapped();
     EXPECT_NEAR(bd.rupture_distance(vol), sd.rupture_distance(vol), 1e-6 * rb.separation * 1e-3);
     EXPECT_NEAR(bd.neck_fraction_i(vol), 1.0 - sd.neck_fraction_i(vol), 1e-5);
-    EXPECT_NEAR(bd.force(vol, 0.0, 0.07), sd.force(vol, 0.0, 0.07), 1e-6 * bd.force(vol, 0.0, 0.07));
+    const double force_i = bd.force(vol, 0.0, 0.07);
+    EXPECT_NEAR(sd.force(vol, 0.0, 0.07), force_i, 1e-6 * force_i);
   }
 }
 

@@ -1,0 +1,185 @@
+``liquid_young_laplace.cpp`` (class ``YoungLaplaceBridge``) computes the exact, gravity-free,
+constant-volume, axisymmetric pendular bridge between two spheres (radii R_i, R_j, contact
+angles theta_i, theta_j, all different if wanted) or between a sphere (i) and a plane (j).
+``liquid_bridge_table.cpp`` (class ``BridgeTable``) tabulates it once per pair type at setup
+for fast lookups in the force loop. Both are LAMMPS-independent and unit tested in
+``tests/unit/test_young_laplace.cpp`` and ``tests/unit/test_bridge_table.cpp`` against the
+reference files in ``tests/reference``.
+
+Equations solved
+^^^^^^^^^^^^^^^^
+
+The x axis is the line of centres. The liquid-gas surface is the surface of revolution of a
+meridian (x(s), y(s)), s the arc length, psi the angle of its tangent to the x axis. The
+Young-Laplace equation with a uniform pressure difference Delta p = p_liquid - p_gas
+(no gravity) reads
+
+.. math::
+
+   \frac{dx}{ds} = \cos\psi, \qquad \frac{dy}{ds} = \sin\psi, \qquad
+   \frac{d\psi}{ds} = \frac{\cos\psi}{y} - \kappa, \qquad
+   \kappa = \frac{\Delta p}{\gamma} = \frac{1}{r_1} + \frac{1}{r_2}
+
+(kappa < 0: suction). The arc-length form has no trouble with vertical tangents. A fourth
+equation dw/ds = pi y^2 cos(psi) accumulates the volume of revolution w = pi int y^2 dx.
+
+Dimensionless variables: lengths are divided by R_i, volumes by R_i^3, kappa is multiplied by
+R_i, forces are divided by pi R_i gamma (for a sphere-plane bridge R_i is the sphere radius).
+Hence r = R_j/R_i, V* = V/R_i^3, S* = S/R_i and F* = F/(pi R_i gamma).
+
+Boundary conditions. On sphere i the meridian leaves the solid at the filling angle beta_i
+(contact line at axial distance R_i(1 - cos beta_i) behind the sphere's nearest point, radius
+y = R_i sin beta_i) with psi = beta_i + theta_i - pi/2; on sphere j it arrives at beta_j with
+psi = pi/2 - beta_j - theta_j; on a plane normal to the axis it arrives with
+psi = pi/2 - theta_plane. Eliminating beta gives contact conditions that depend on the local
+state only:
+
+.. math::
+
+   g_i = y - R_i \cos(\theta_i - \psi) = 0, \qquad
+   g_j = y - R_j \cos(\theta_j + \psi) = 0, \qquad
+   g_{plane} = \psi - (\pi/2 - \theta_{plane}) = 0 .
+
+The gap follows from the positions of the two contact lines,
+S = [x_j - R_j(1 - cos beta_j)] - [x_i + R_i(1 - cos beta_i)], and the liquid volume is
+
+.. math::
+
+   V = \pi \int_{x_i}^{x_j} y^2\,dx - V_{cap}(R_i, \beta_i) - V_{cap}(R_j, \beta_j),
+   \qquad V_{cap}(R, \beta) = \frac{\pi R^3}{3}(1 - \cos\beta)^2 (2 + \cos\beta)
+
+(no cap for the plane).
+
+Method
+^^^^^^
+
+The meridian is parameterised by its neck: x = 0, y = y_n, psi = 0 at s = 0, and
+kappa = (1 - e^(-q))/y_n, where e^q is the meridional radius of curvature at the neck in
+units of y_n (every q in (-inf, inf) is a neck). One "shot" integrates from the neck towards
+sphere i (s < 0) and towards body j (s > 0) with an adaptive Dormand-Prince 5(4) integrator
+(local error 1e-10 per unit neck radius) until the contact functions change sign; each root is
+located to round-off by Newton iterations on the length of the last step. If the contact
+function of a body is already positive at the neck, that contact lies on the other side of
+the neck (monotone profile, "virtual" neck outside the wetted part, e.g. theta_j large near
+contact); both contacts are then searched on one side. A shot is rejected if the meridian
+passes a bulge and a second neck (periodic unduloid), winds beyond abs(psi) = pi, or reaches a
+filling angle above 3 pi/4.
+
+For a fixed volume the solutions form a one-parameter family in y_n: the inner problem
+V(y_n, q) = V is solved for q by warm-started secant steps and Illinois bracketing
+(abs(ln(V/V_target)) < 1e-13); along this constant-volume branch S(y_n) rises from the pinched
+end, peaks at the rupture point and falls through S = 0 at contact. A geometric scan in y_n
+(from 0.12 V^(1/3), ratio 1.3) brackets both points; Brent's method locates the maximum of
+S(y_n) (relative tolerance 1e-7 in y_n) and an Illinois iteration the zero. A force at a gap
+0 < S < S_c is the root of S(y_n) = S on the stable part y_n,c < y_n <= y_n,0, which is
+monotone, so the root is bracketed and unique. All iteration counts are bounded; failures
+return ``BridgeStatus::NO_SOLUTION`` and never NaN.
+
+Second contact roots. For equal spheres with theta >= ~30 degrees the branch of first roots
+of g ends at a tangency of g_i (and g_j) before S(y_n) has peaked; the physical branch
+continues on the sheet where the contact is the second root of g (the first one is crossed
+without touching the solid). The solver detects the end of the first branch and follows that
+sheet to the true maximum (this reproduces the reference S_c to 1e-6). For a sphere-plane
+bridge with theta >= ~40 degrees the plane's condition becomes tangent (psi peaks at
+pi/2 - theta_plane); like the reference solver the search stops there, and the result is
+flagged ``YoungLaplaceRupture::at_branch_end`` (S_c is a lower bound; measured 1.3e-4 to
+3.8e-4 below the reference values).
+
+Force
+^^^^^
+
+The axial force through any cross-section, 2 pi y gamma cos(psi) - pi y^2 Delta p, is a first
+integral of the equations above. It is evaluated at the neck (gorge method),
+
+.. math::
+
+   F = 2\pi y_n \gamma - \pi y_n^2 \Delta p, \qquad F^* = 2 y_n^* - \kappa^* y_n^{*2},
+
+and, as an accuracy check, at both contact lines (``force_mismatch``, below 1e-10 on the
+reference grids). F > 0 is attraction along the centre line. S <= 0 (overlap) is evaluated as
+S = 0. For V -> 0 at contact F -> pi R_h gamma (cos theta_i + cos theta_j) for two spheres
+(R_h = 2 R_i R_j/(R_i + R_j)) and 2 pi R gamma (cos theta_i + cos theta_plane) for a sphere and
+a plane (``contact_limit_reduced``).
+
+Rupture and neck split
+^^^^^^^^^^^^^^^^^^^^^^
+
+The rupture distance S_c(V) is the largest gap of the constant-volume branch that starts at
+contact (quasi-static separation at fixed V). At S = S_c the volume is split at the neck plane
+(psi = 0): the fraction of V on sphere i's side is
+
+.. math::
+
+   f_i = \frac{\pi \int_{x_i}^{0} y^2\,dx - V_{cap}(R_i, \beta_i)}{V}, \qquad f_j = 1 - f_i .
+
+Equal spheres with equal angles give f_i = 0.5 to round-off (the two half-shots are mirror
+images). Swapping i and j gives the same S_c and force and f_j = 1 - f_i
+(``YoungLaplaceBridge::swapped``, tested to 1e-6 and 1e-5). For a plane the fraction is that of
+the sphere's side; whether a wall keeps liquid is the caller's choice.
+
+Table layout, interpolation and out-of-range behaviour
+^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^
+
+``BridgeTable(bridge, volume_min, volume_max, gamma, nvolumes = 30, nseparations = 20)``
+stores, in reduced units, ln F*(V, w), ln S_c*(V) and f_i(V) on nvolumes nodes uniform in
+ln V* and nseparations nodes uniform in w, with
+
+.. math::
+
+   S / S_c(V) = \frac{1 - \cos(\pi w)}{2}, \qquad 0 \le w \le 1,
+
+which clusters nodes at contact (fast decay of F with S for small V) and at rupture, where
+F ~ F_c + a (1 - S/S_c)^(1/2) is smooth in w. Each volume is one branch walk from rupture to
+contact (``solve_branch_reduced``). A lookup interpolates ln S_c with a 4-point Lagrange cubic in
+ln V and ln F with the tensor-product (4 x 4) cubic in (ln V, w); it takes about 0.1 us and does
+not allocate. Results (``TableStatus``):
+
+* ``OK``: V within [volume_min, volume_max] and 0 <= S < S_c (S < 0 is evaluated as contact).
+* ``RUPTURED``: S >= S_c(V); force 0.
+* ``VOLUME_BELOW_RANGE``: V < volume_min; small-volume scalings from the first node:
+  S_c(V) = S_c(V_min)(V/V_min)^(1/3), F(V, S) = F(V_min, min(S (V_min/V)^(1/2), S_c(V_min)))
+  (near contact the force depends on S (R/V)^(1/2)), f_i(V) = f_i(V_min). This is an estimate:
+  for V = V_min/8 it is within 6 % of the exact force up to S/S_c = 0.3 and up to 50 % off close
+  to rupture. V <= 0 returns force 0.
+* ``VOLUME_ABOVE_RANGE``: V > volume_max; force 0, S_c 0, fraction -1. The caller must stop
+  with an error (choose volume_max above the largest bridge that can form).
+
+The constructor throws ``std::invalid_argument`` for bad ranges or grid sizes (fewer than 4
+nodes per direction) and ``std::runtime_error`` naming the volume if the exact solver fails at a
+node or a force is not positive (contact angles near or above 90 degrees).
+
+Accuracy (measured)
+^^^^^^^^^^^^^^^^^^^
+
+Maximum relative deviations from the reference solver (``tests/reference``):
+
+======================================================== ========= ===============
+comparison                                               points    max rel. error
+======================================================== ========= ===============
+F*, yl_force_grid.txt, all rows with ok=1                 201       1.5e-5
+S_c, yl_rupture_grid.txt, all rows with ok=1              55        3.8e-4 (*)
+S_c, yl_asym_grid.txt (model-reference 4.3, 6.3)          16        4.5e-6
+neck-split fraction, yl_asym_grid.txt                     16        4.4e-4
+contact force, yl_asym_contact.txt                        5         3.7e-6
+self test V* = 1e-6 (1.9777, 1.7078, 3.9733, 3.4351)      4         < 1e-4 absolute
+table vs direct solve, random and mid-node points         32        3.3e-4
+======================================================== ========= ===============
+
+(*) sphere-plane with theta = 40 and 60 degrees (branch end, see above); all other rupture
+distances agree to better than 1e-5. Where the reference solver failed (Rj/Ri = 0.5,
+0/60 degrees, V* = 0.05) this solver returns S_c* = 0.26435, f_i = 0.97163 (unverified).
+Known failure: volumes that are large compared with the smaller sphere (Rj/Ri = 0.25,
+V* = 0.1) return ``NO_SOLUTION``.
+
+Cost: one direct force (rupture search plus profile) about 10 ms, one rupture distance about
+8 ms, a 30 x 20 table about 0.5 s for one pair on one core (the paper's pair, Rj/Ri = 0.5 with
+0/60 degrees, 0.3 s).
+
+Assumptions
+^^^^^^^^^^^
+
+Quasi-static equilibrium (no viscous or inertial effects, no pinch-off dynamics or satellite
+drops), no gravity (small Bond number), constant volume (no evaporation or film exchange while
+the bridge exists), rigid smooth spheres, fixed contact angles without hysteresis, and the
+neck-split rule for the transfer at rupture, which is itself an assumption (model-reference
+6.3).

@@ -103,8 +103,8 @@ BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, do
     if (rup.status != BridgeStatus::OK) {
       std::ostringstream msg;
       msg << "bridge table: the Young-Laplace solver found no "
-          << (yl.is_plane() ? "sphere-plane" : "sphere-sphere") << " bridge at V/Ri^3 = " << v << " (Rj/Ri = " << yl.radius_ratio()
-          << ", theta_i = " << yl.theta_i() << " rad, theta_j = " << yl.theta_j()
+          << (yl.is_plane() ? "sphere-plane" : "sphere-sphere") << " bridge at V/Ri^3 = " << v
+          << " (Rj/Ri = " << yl.radius_ratio() << ", theta_i = " << yl.theta_i() << " rad, theta_j = " << yl.theta_j()
           << " rad); narrow the volume range";
       throw std::runtime_error(msg.str());
     }

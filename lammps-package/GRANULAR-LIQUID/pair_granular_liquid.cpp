@@ -73,7 +73,7 @@ enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NEXTRA };
 
 PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
     PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0), npoints(0),
-    max_liquid_type(nullptr), nformed(0.0), nruptured(0.0), nclipped(0.0),
+    max_liquid_type(nullptr), id_guard(nullptr), nformed(0.0), nruptured(0.0), nclipped(0.0),
     attribution(nullptr), nmax_attribution(0)
 {
   // LAMMPS' pair granular never initializes its global cutoff: after read_restart without
@@ -85,6 +85,12 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
   nextra = NEXTRA;
   pvector = new double[nextra];
   for (int m = 0; m < nextra; ++m) pvector[m] = 0.0;
+
+  // the restart guard must come before the history fix, which takes the dummy's place
+  id_guard = utils::strdup(std::string("LIQUID_RESTART_GUARD") + std::to_string(instance_me));
+  modify->delete_fix(id_dummy);
+  modify->add_fix(fmt::format("{} all LIQUID_RESTART_GUARD", id_guard));
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(fmt::format("{} all DUMMY", id_dummy)));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -92,6 +98,8 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
 PairGranularLiquid::~PairGranularLiquid()
 {
   delete[] pvector;
+  if (modify->get_fix_by_id(id_guard)) modify->delete_fix(id_guard);
+  delete[] id_guard;
   memory->sfree(params);
   delete[] wetting;
   delete[] max_liquid_type;
@@ -470,13 +478,21 @@ double PairGranularLiquid::init_one(int i, int j)
   // the neighbor list must hold every pair until its bridge can rupture: extend the dry
   // cutoff by the rupture distance of the largest bridge these types can form
   if (bp.wet && cutoff_type[i][j] < 0.0 && cutoff_global < 0.0) {
-    // liquid moves between types: any particle may come to hold the largest initial load
+    // liquid moves between types: any particle may come to hold the largest initial load;
+    // a film gives the cap's share of it, a lattice at most all of it
     double max_load = 0.0;
     for (int t = 1; t <= atom->ntypes; ++t) max_load = std::max(max_load, max_liquid_type[t]);
-    const double vmax = bp.max_volume > 0.0 ? bp.max_volume : 2.0 * max_load;
     const double ri = std::max(maxrad_dynamic[i], maxrad_frozen[i]);
     const double rj = std::max(maxrad_dynamic[j], maxrad_frozen[j]);
-    if (vmax > 0.0 && ri > 0.0 && rj > 0.0) cutoff = ri + rj + rupture_distance(bp, vmax, ri, rj);
+    if (ri > 0.0 && rj > 0.0) {
+      double vmax = bp.max_volume;
+      if (vmax <= 0.0) {
+        const double share_i = uses_lattice(i) ? 1.0 : GL::shi_mccarthy_fraction(ri, rj);
+        const double share_j = uses_lattice(j) ? 1.0 : GL::shi_mccarthy_fraction(rj, ri);
+        vmax = (share_i + share_j) * max_load;
+      }
+      if (vmax > 0.0) cutoff = ri + rj + rupture_distance(bp, vmax, ri, rj);
+    }
   }
   return cutoff;
 }
@@ -918,6 +934,20 @@ void PairGranularLiquid::transfer_history(double *source, double *target, int, i
 {
   for (int k = 0; k < granular_history; ++k) target[k] = -source[k];
   for (int k = granular_history; k < size_history; ++k) target[k] = source[k];
+}
+
+/* ----------------------------------------------------------------------
+   called by the write_restart command after it migrated atoms: the neighbor list of the
+   last run no longer matches the atom indices, rebuild it and the per-pair history from
+   the per-atom history (which migrated with the atoms), as the setup of a run does
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::rebuild_history_after_migration()
+{
+  if (!fix_history || !list || neighbor->lastcall < 0) return;
+  if (neighbor->style) neighbor->setup_bins();
+  neighbor->build(1);
+  fix_history->post_neighbor();
 }
 
 /* ---------------------------------------------------------------------- */

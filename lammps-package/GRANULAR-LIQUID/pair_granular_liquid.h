@@ -44,6 +44,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // neighbor list and per-pair history rebuilt for atoms that migrated since the last run
+  void rebuild_history_after_migration();
+
   double liquid_held() override;
   void attribute_liquid(double *, Attribution) override;
 
@@ -72,6 +75,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   int npoints;                  // lattice points per particle
   std::unique_ptr<GranularLiquid::FibonacciLattice> lattice;
   double *max_liquid_type;      // largest liquid on one particle, per type, at init
+  char *id_guard;               // internal fix that keeps write_restart from losing bridges
 
   // counters: since the pair style was defined (global, identical on all ranks)
   double nformed, nruptured, nclipped;

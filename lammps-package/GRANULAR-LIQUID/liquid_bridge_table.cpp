@@ -104,8 +104,8 @@ BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, do
       std::ostringstream msg;
       msg << "bridge table: the Young-Laplace solver found no "
           << (yl.is_plane() ? "sphere-plane" : "sphere-sphere") << " bridge at V/Ri^3 = " << v
-          << " (Rj/Ri = " << yl.radius_ratio() << ", theta_i = " << yl.theta_i() << " rad, theta_j = " << yl.theta_j()
-          << " rad); narrow the volume range";
+          << " (Rj/Ri = " << yl.radius_ratio() << ", theta_i = " << yl.theta_i()
+          << " rad, theta_j = " << yl.theta_j() << " rad); narrow the volume range";
       throw std::runtime_error(msg.str());
     }
     if (rup.at_branch_end) ++branch_end_count;

@@ -456,6 +456,10 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
     }
     const double lo = std::min(qa, qb), hi = std::max(qa, qb);
     // closing in on the edge where shots fail, with the volume still off: no root here
+    // (near the edge V(q) has a square-root behaviour, so 1e-7 in q is ~3e-4 in V)
+    if (va != vb && hi - lo < 1e-7 * (1.0 + std::fabs(qa)) &&
+        std::fabs(va ? fa : fb) > 1e-2)
+      return false;
     const double q_resolution = (va && vb) ? 1e-14 : 1e-10;
     if (hi - lo < q_resolution * (1.0 + std::fabs(qa))) {
       // converged in q; accept if the volume is close (kink of V(q) otherwise)
@@ -546,7 +550,7 @@ bool ConstantVolumeBranch::find_rupture()
   double s_b = s_scan[best];
   bool a_valid = best > 0 && ok_scan[best - 1];
   Shot shot_b;
-  for (int it = 0; !a_valid && it < 40; ++it) {
+  for (int it = 0; !a_valid && it < 40 && b - a > 1e-6 * b; ++it) {
     const double m = 0.5 * (a + b);
     Shot sm;
     if (!at_neck(m, sm)) {

@@ -810,8 +810,8 @@ bool ConstantVolumeBranch::at_separation(double separation, Shot &shot, double y
 /* ----------------------------------------------------------------------
    the constant-volume solution of one bridge: the branch from contact, and where that one
    ends at a tangency of a contact condition before S(yn) has peaked, its continuation on
-   the sheet that takes the second root of that condition (equal spheres with theta >~ 30 deg,
-   sphere-plane with theta >~ 40 deg)
+   the sheet that takes the second root of that condition (seen for equal spheres with
+   theta >~ 30 deg; sphere-plane bridges end at the plane's own tangency and are not continued)
 ------------------------------------------------------------------------- */
 
 class BridgeSolution {

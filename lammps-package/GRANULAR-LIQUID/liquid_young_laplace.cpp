@@ -607,16 +607,18 @@ double ConstantVolumeBranch::maximise_separation(double a, double b, double c, d
     if (std::fabs(x - xm) <= tol2 - 0.5 * (c - a)) break;
     bool golden = true;
     if (std::fabs(e) > tol1) {
-      double r = (x - w) * (fx - fv);
-      double q = (x - v) * (fx - fw);
-      double p = (x - v) * q - (x - w) * r;
-      q = 2.0 * (q - r);
-      if (q > 0.0) p = -p;
-      q = std::fabs(q);
+      // parabola through (v, w, x): step num / den
+      const double r1 = (x - w) * (fx - fv);
+      double den = (x - v) * (fx - fw);
+      double num = (x - v) * den - (x - w) * r1;
+      den = 2.0 * (den - r1);
+      if (den > 0.0) num = -num;
+      den = std::fabs(den);
       const double e_old = e;
       e = d;
-      if (std::fabs(p) < std::fabs(0.5 * q * e_old) && p > q * (a - x) && p < q * (c - x)) {
-        d = p / q;
+      if (std::fabs(num) < std::fabs(0.5 * den * e_old) && num > den * (a - x) &&
+          num < den * (c - x)) {
+        d = num / den;
         const double u = x + d;
         if (u - a < tol2 || c - u < tol2) d = (xm >= x) ? tol1 : -tol1;
         golden = false;

@@ -1,0 +1,155 @@
+"""pair_style granular/liquid conserves liquid: particles + bridges stay constant to 1e-12
+relative over 10^5 steps of a dense, sheared, periodic bed of 2000 beads (film and lattice
+types mixed), on 1, 2 and 4 MPI ranks, with newton on and off, and across a restart in the
+middle of the run. The per-atom liquid after a short collision sequence agrees to 1e-10
+whatever the rank count or newton setting."""
+import math
+import os
+import subprocess
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+LMP = os.environ.get("GRANLIQ_LMP", "lmp")
+MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+NSTEPS = int(os.environ.get("GRANLIQ_CONSERVATION_STEPS", "100000"))
+
+
+def write_bed(path, n=10, spacing=0.002):
+    """Filler (r = 0.92 mm) and additive (r = 0.46 mm) glass beads on interleaved cubic
+    lattices in a triclinic periodic box (for the shear), slightly jittered."""
+    lines = ["LAMMPS data file: sheared bed", "", "%d atoms" % (2 * n ** 3), "2 atom types", "",
+             "0 %.6g xlo xhi" % (n * spacing), "0 %.6g ylo yhi" % (n * spacing),
+             "0 %.6g zlo zhi" % (n * spacing), "0 0 0 xy xz yz", "", "Atoms # sphere", ""]
+    atom_id = 0
+    for kind, offset, diameter in ((1, 0.25, 0.00184), (2, 0.75, 0.00092)):
+        for ix in range(n):
+            for iy in range(n):
+                for iz in range(n):
+                    atom_id += 1
+                    jitter = [0.00005 * math.sin(atom_id * f) for f in (1.1, 2.3, 3.7)]
+                    pos = [spacing * (i + offset) + j for i, j in zip((ix, iy, iz), jitter)]
+                    lines.append("%d %d %g 2500 %.9g %.9g %.9g" % (atom_id, kind, diameter, *pos))
+    with open(path, "w") as handle:
+        handle.write("\n".join(lines) + "\n")
+
+
+def run_lammps(deck, nprocs, workdir, name, **variables):
+    cmd = [MPIEXEC, "--oversubscribe", "-np", str(nprocs), LMP, "-in", os.path.join(HERE, deck),
+           "-log", name + ".log", "-screen", "none", "-nocite", "-var", "dir", HERE]
+    variables.setdefault("out", name)
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1200)
+    if proc.returncode != 0:
+        with open(os.path.join(workdir, name + ".log")) as handle:
+            tail = handle.read()[-3000:]
+        raise RuntimeError("LAMMPS failed: %s\n%s\n%s" % (" ".join(cmd), proc.stderr, tail))
+    return read_thermo(os.path.join(workdir, name + ".log"))
+
+
+def read_thermo(logfile):
+    """Thermo rows of all runs in a log: dicts keyed by column name."""
+    rows, columns = [], None
+    with open(logfile) as handle:
+        for line in handle:
+            words = line.split()
+            if words and words[0] == "Step":
+                columns = words
+                continue
+            if columns and len(words) == len(columns):
+                try:
+                    rows.append(dict(zip(columns, (float(w) for w in words))))
+                except ValueError:
+                    columns = None
+            elif columns and words[:1] == ["Loop"]:
+                columns = None
+    return rows
+
+
+def read_dump(path):
+    with open(path) as handle:
+        lines = handle.read().splitlines()
+    start = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1
+    return {int(l.split()[0]): [float(w) for w in l.split()[1:]] for l in lines[start:]}
+
+
+class PairConservation(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = cls.tmp.name
+        write_bed(os.path.join(cls.dir, "data.shear_bed"))
+        cls.runs = {}
+        for nprocs, newton in ((1, "on"), (2, "on"), (4, "on"), (2, "off")):
+            name = "np%d_%s" % (nprocs, newton)
+            cls.runs[name] = run_lammps("in.shear_bed", nprocs, cls.dir, name, newton=newton,
+                                        nsteps=NSTEPS)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def assert_conserved(self, rows, label):
+        self.assertGreaterEqual(len(rows), 3, label)
+        initial = rows[0]["v_total"]
+        self.assertGreater(initial, 0.0)
+        worst = max(abs(row["v_total"] - initial) / initial for row in rows)
+        self.assertLess(worst, 1e-12, "%s: liquid drifts by %.3g relative" % (label, worst))
+        return initial
+
+    def test_liquid_is_conserved_with_busy_bridges(self):
+        initial = None
+        for name, rows in self.runs.items():
+            total = self.assert_conserved(rows, name)
+            if initial is None:
+                initial = total
+            # the same liquid, summed in another order
+            self.assertLess(abs(total - initial) / initial, 1e-12, name)
+            last = rows[-1]
+            self.assertEqual(last["Step"], NSTEPS, name)
+            # many bridges live at once, thousands formed and ruptured, and liquid moved from
+            # the film filler to the lattice additive
+            self.assertGreater(last["c_pb[1]"], 1000, name)
+            self.assertGreater(last["c_pb[3]"], 2000, name)
+            self.assertGreater(last["c_pb[4]"], 50, name)
+            self.assertGreater(last["c_wet"], 0.0, name)
+            self.assertAlmostEqual((last["c_lsum"] + last["c_pb[2]"]) / initial, 1.0, places=12)
+
+    def test_restart_in_the_middle_conserves_liquid(self):
+        half = NSTEPS // 2
+        first = run_lammps("in.shear_bed", 2, self.dir, "restart_first", restart_at=half,
+                           out="restart")
+        rows = run_lammps("in.shear_bed_restart", 2, self.dir, "restart_second",
+                          nsteps=NSTEPS - half, out="restart")
+        reference = self.runs["np2_on"][0]["v_total"]
+        total = self.assert_conserved(rows, "after restart")
+        self.assertLess(abs(total - reference) / reference, 1e-12)
+        # the bridges survive write_restart (no noinit needed): same count right after reading
+        before = first[-1]
+        self.assertEqual(before["Step"], half)
+        self.assertEqual(rows[0]["Step"], half)
+        self.assertEqual(rows[0]["c_pb[1]"], before["c_pb[1]"])
+        self.assertAlmostEqual(rows[0]["c_pb[2]"] / before["c_pb[2]"], 1.0, places=13)
+
+    def test_per_atom_liquid_independent_of_ranks_and_newton(self):
+        reference = read_dump(os.path.join(self.dir, "np1_on.first.dump"))
+        self.assertEqual(len(reference), 2000)
+        for name in ("np2_on", "np4_on", "np2_off"):
+            rows = read_dump(os.path.join(self.dir, name + ".first.dump"))
+            self.assertEqual(rows.keys(), reference.keys(), name)
+            edge_cases = 0
+            for atom_id, values in reference.items():
+                scale = max(values[0], 1e-30)
+                # the particle's liquid (column 1) agrees to 1e-10 whatever the decomposition
+                self.assertLessEqual(abs(rows[atom_id][0] - values[0]), 1e-10 * scale,
+                                     "%s, atom %d" % (name, atom_id))
+                # point by point too, except where a lattice point sits within round-off of
+                # the edge of a drop's wetted cap (positions differ in the last bits between
+                # decompositions, so such a point may or may not get a share)
+                if any(abs(g - w) > 1e-10 * scale for g, w in zip(rows[atom_id][1:], values[1:])):
+                    edge_cases += 1
+            self.assertLessEqual(edge_cases, 5, name)
+
+if __name__ == "__main__":
+    unittest.main()

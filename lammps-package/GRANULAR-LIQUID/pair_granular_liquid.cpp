@@ -29,6 +29,7 @@
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
+#include "granular_liquid_settings.h"
 #include "granular_model.h"
 #include "gran_sub_mod_normal.h"
 #include "liquid_bridge_laws.h"
@@ -122,7 +123,7 @@ void PairGranularLiquid::allocate_liquid()
   wetting = new int[n + 1];
   max_liquid_type = new double[n + 1];
   for (int i = 0; i <= n; ++i) {
-    wetting[i] = WETTING_DEFAULT;
+    wetting[i] = BridgeParams::WETTING_DEFAULT;
     max_liquid_type[i] = 0.0;
   }
 }
@@ -157,163 +158,10 @@ void PairGranularLiquid::coeff(int narg, char **arg)
 void PairGranularLiquid::parse_liquid(int narg, char **arg, int iarg, int ilo, int ihi, int jlo,
                                       int jhi)
 {
-  BridgeParams bp{};
-  bp.set = 1;
-  bp.wet = 1;
-  bp.force_law = static_cast<int>(GL::ForceLaw::MIKAMI);
-  bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LOG10_READING);
-  bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE);
-  bp.rupture_law = -1;
-  bp.transfer_rule = static_cast<int>(GL::TransferRule::RADIUS_CUBED);
-  bp.drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
-  bp.surface_tension = -1.0;
-  bp.theta_i = bp.theta_j = -1.0;
-  bp.max_volume = -1.0;
-  int wetting_one = WETTING_DEFAULT;
-  int nangles = 0;
-
-  if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid", error);
-  const std::string law = arg[iarg + 1];
-  if (law == "none") {
-    bp.wet = 0;
-    iarg += 2;
-  } else {
-    if (law == "mikami")
-      bp.force_law = static_cast<int>(GL::ForceLaw::MIKAMI);
-    else if (law == "willett")
-      bp.force_law = static_cast<int>(GL::ForceLaw::WILLETT_CLOSED);
-    else if (law == "willett/numeric")
-      bp.force_law = static_cast<int>(GL::ForceLaw::WILLETT_NUMERIC);
-    else
-      error->all(FLERR, iarg + 1,
-                 "pair_coeff liquid: unknown force law {}: expected mikami, willett, "
-                 "willett/numeric or none", law);
-    iarg += 2;
-  }
-
-  while (iarg < narg) {
-    const std::string kw = arg[iarg];
-    if (kw == "surface_tension") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid surface_tension", error);
-      bp.surface_tension = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(bp.surface_tension >= 0.0) || !std::isfinite(bp.surface_tension))
-        error->all(FLERR, iarg + 1, "pair_coeff liquid: surface_tension must be >= 0, got {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (kw == "contact_angle") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid contact_angle", error);
-      int nvalues = 1;
-      if (iarg + 2 < narg && utils::is_double(arg[iarg + 2])) nvalues = 2;
-      double angles[2];
-      for (int m = 0; m < nvalues; ++m) {
-        angles[m] = utils::numeric(FLERR, arg[iarg + 1 + m], false, lmp);
-        if (!(angles[m] >= 0.0 && angles[m] < 180.0))
-          error->all(FLERR, iarg + 1 + m,
-                     "pair_coeff liquid: contact_angle must be in [0, 180) degrees, got {}",
-                     arg[iarg + 1 + m]);
-      }
-      nangles = nvalues;
-      bp.theta_i = angles[0] * DEG2RAD;
-      bp.theta_j = (nvalues == 2 ? angles[1] : angles[0]) * DEG2RAD;
-      iarg += 1 + nvalues;
-    } else if (kw == "rupture") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid rupture", error);
-      const std::string value = arg[iarg + 1];
-      if (value == "mikami")
-        bp.rupture_law = static_cast<int>(GL::RuptureLaw::MIKAMI);
-      else if (value == "lian")
-        bp.rupture_law = static_cast<int>(GL::RuptureLaw::LIAN);
-      else if (value == "willett")
-        bp.rupture_law = static_cast<int>(GL::RuptureLaw::WILLETT);
-      else
-        error->all(FLERR, iarg + 1,
-                   "pair_coeff liquid: unknown rupture law {}: expected mikami, lian or willett",
-                   value);
-      iarg += 2;
-    } else if (kw == "transfer") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid transfer", error);
-      const std::string value = arg[iarg + 1];
-      if (value == "half")
-        bp.transfer_rule = static_cast<int>(GL::TransferRule::HALF);
-      else if (value == "contribution")
-        bp.transfer_rule = static_cast<int>(GL::TransferRule::CONTRIBUTION);
-      else if (value == "radius")
-        bp.transfer_rule = static_cast<int>(GL::TransferRule::RADIUS_CUBED);
-      else
-        error->all(FLERR, iarg + 1,
-                   "pair_coeff liquid: unknown transfer rule {}: expected half, contribution "
-                   "or radius", value);
-      iarg += 2;
-    } else if (kw == "angles") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid angles", error);
-      const std::string value = arg[iarg + 1];
-      if (value == "mean_cosine")
-        bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE);
-      else if (value == "mean_angle")
-        bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_ANGLE);
-      else if (value == "mean_cosine_angle")
-        bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE_ANGLE);
-      else
-        error->all(FLERR, iarg + 1,
-                   "pair_coeff liquid: unknown angle rule {}: expected mean_cosine, mean_angle "
-                   "or mean_cosine_angle", value);
-      iarg += 2;
-    } else if (kw == "mikami_log") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid mikami_log", error);
-      const std::string value = arg[iarg + 1];
-      if (value == "log10")
-        bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LOG10_READING);
-      else if (value == "ln")
-        bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LITERAL_LN);
-      else
-        error->all(FLERR, iarg + 1, "pair_coeff liquid: mikami_log must be log10 or ln, got {}",
-                   value);
-      iarg += 2;
-    } else if (kw == "drop") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid drop", error);
-      const std::string value = arg[iarg + 1];
-      if (value == "approx")
-        bp.drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
-      else if (value == "exact")
-        bp.drop_mode = static_cast<int>(GL::DropShapeMode::EXACT);
-      else
-        error->all(FLERR, iarg + 1, "pair_coeff liquid: drop must be approx or exact, got {}",
-                   value);
-      iarg += 2;
-    } else if (kw == "wetting") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid wetting", error);
-      const std::string value = arg[iarg + 1];
-      if (value == "film")
-        wetting_one = WETTING_FILM;
-      else if (value == "lattice")
-        wetting_one = WETTING_LATTICE;
-      else
-        error->all(FLERR, iarg + 1, "pair_coeff liquid: wetting must be film or lattice, got {}",
-                   value);
-      iarg += 2;
-    } else if (kw == "max_volume") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff liquid max_volume", error);
-      bp.max_volume = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(bp.max_volume > 0.0))
-        error->all(FLERR, iarg + 1, "pair_coeff liquid: max_volume must be > 0, got {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      error->all(FLERR, iarg, "pair_coeff liquid: unknown keyword {}", kw);
-    }
-  }
-
-  if (bp.wet) {
-    if (bp.surface_tension < 0.0)
-      error->all(FLERR, "pair_coeff liquid {}: keyword surface_tension is required", law);
-    if (bp.theta_i < 0.0)
-      error->all(FLERR, "pair_coeff liquid {}: keyword contact_angle is required", law);
-    // each force law comes with the rupture criterion fitted to the same data
-    if (bp.rupture_law < 0)
-      bp.rupture_law = static_cast<int>(bp.force_law == static_cast<int>(GL::ForceLaw::MIKAMI)
-                                            ? GL::RuptureLaw::MIKAMI
-                                            : GL::RuptureLaw::WILLETT);
-  }
+  BridgeParams bp;
+  int nangles;
+  parse_liquid_settings(lmp, "pair_coeff", narg, arg, iarg, bp, nangles);
+  const int wetting_one = bp.wetting;
 
   for (int i = ilo; i <= ihi; ++i) {
     for (int j = std::max(jlo, i); j <= jhi; ++j) {
@@ -325,7 +173,7 @@ void PairGranularLiquid::parse_liquid(int narg, char **arg, int iarg, int ilo, i
       params[j][i] = bp;
       std::swap(params[j][i].theta_i, params[j][i].theta_j);
     }
-    if (wetting_one != WETTING_DEFAULT && i >= jlo && i <= jhi) wetting[i] = wetting_one;
+    if (wetting_one != BridgeParams::WETTING_DEFAULT && i >= jlo && i <= jhi) wetting[i] = wetting_one;
   }
 }
 
@@ -456,10 +304,7 @@ double PairGranularLiquid::init_one(int i, int j)
     if (!pi.set || !pj.set)
       error->all(FLERR, "Pair style granular/liquid: no liquid sub-model for types {} {}: "
                         "give pair_coeff {} {} ... liquid ... (or liquid none)", i, j, i, j);
-    if (pi.wet != pj.wet || pi.force_law != pj.force_law ||
-        pi.mikami_coefficients != pj.mikami_coefficients ||
-        pi.angle_combination != pj.angle_combination || pi.rupture_law != pj.rupture_law ||
-        pi.transfer_rule != pj.transfer_rule || pi.surface_tension != pj.surface_tension)
+    if (!pi.same_law(pj))
       error->all(FLERR, "Pair style granular/liquid: the liquid sub-models of types {} and {} "
                         "differ (law, surface tension, rupture or transfer); set pair_coeff {} {} "
                         "explicitly", i, j, i, j);
@@ -502,7 +347,7 @@ double PairGranularLiquid::init_one(int i, int j)
 bool PairGranularLiquid::uses_lattice(int type) const
 {
   if (npoints <= 1) return false;
-  if (wetting && wetting[type] == WETTING_FILM) return false;
+  if (wetting && wetting[type] == BridgeParams::WETTING_FILM) return false;
   return true;
 }
 
@@ -511,12 +356,7 @@ bool PairGranularLiquid::uses_lattice(int type) const
 double PairGranularLiquid::capillary_force(const BridgeParams &bp, double gap, double volume,
                                            double ri, double rj) const
 {
-  GL::BridgeLawOptions opt;
-  opt.force_law = static_cast<GL::ForceLaw>(bp.force_law);
-  opt.mikami_coefficients = static_cast<GL::MikamiCoefficients>(bp.mikami_coefficients);
-  opt.angle_combination = static_cast<GL::AngleCombination>(bp.angle_combination);
-  opt.rupture_law = static_cast<GL::RuptureLaw>(bp.rupture_law);
-  return GL::capillary_force(opt, gap, volume, ri, rj, bp.theta_i, bp.theta_j,
+  return GL::capillary_force(bp.law_options(), gap, volume, ri, rj, bp.theta_i, bp.theta_j,
                              bp.surface_tension);
 }
 
@@ -525,7 +365,7 @@ double PairGranularLiquid::capillary_force(const BridgeParams &bp, double gap, d
 double PairGranularLiquid::rupture_distance(const BridgeParams &bp, double volume, double ri,
                                             double rj) const
 {
-  return GL::rupture_distance(static_cast<GL::RuptureLaw>(bp.rupture_law), volume, ri, rj,
+  return GL::rupture_distance(bp.law_options().rupture_law, volume, ri, rj,
                               bp.theta_i, bp.theta_j);
 }
 

@@ -16,6 +16,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #ifndef LMP_PAIR_GRANULAR_LIQUID_H
 #define LMP_PAIR_GRANULAR_LIQUID_H
 
+#include "granular_liquid_settings.h"
 #include "liquid_holder.h"
 #include "pair_granular.h"
 
@@ -50,23 +51,10 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   double liquid_held() override;
   void attribute_liquid(double *, Attribution) override;
 
-  // liquid-bridge model of one type pair (i = first type of the pair)
-  struct BridgeParams {
-    int set;                   // 1 if given by pair_coeff, 2 if mixed, 0 if not defined
-    int wet;                   // 0 = "liquid none": this pair never forms bridges
-    int force_law;             // GranularLiquid::ForceLaw
-    int mikami_coefficients;   // GranularLiquid::MikamiCoefficients
-    int angle_combination;     // GranularLiquid::AngleCombination
-    int rupture_law;           // GranularLiquid::RuptureLaw
-    int transfer_rule;         // GranularLiquid::TransferRule
-    int drop_mode;             // GranularLiquid::DropShapeMode
-    double surface_tension;    // gamma (force/length)
-    double theta_i, theta_j;   // contact angles of the surfaces of types i and j (radians)
-    double max_volume;         // largest bridge volume the neighbor cutoff covers (< 0: auto)
-  };
+  // liquid-bridge model of one type pair (theta_i: surface of the first type)
+  using BridgeParams = LiquidBridgeSettings;
 
  protected:
-  enum { WETTING_DEFAULT, WETTING_FILM, WETTING_LATTICE };
   static constexpr int LIQUID_SLOTS = 2;    // bridge liquid given by the lower / higher tag
 
   BridgeParams **params;

@@ -266,7 +266,7 @@ TEST_F(PairLiquidTest, BadInput)
   make_pair(5.0e-6);
   const std::string dry = "pair_coeff 1 1 hertz/material 5.4e8 0.6 0.25 damping coeff_restitution "
                           "tangential mindlin NULL 0.9258 0.5";
-  TEST_FAILURE(".*pair_coeff liquid: unknown force law capillary: expected mikami, willett.*",
+  TEST_FAILURE(".*pair_coeff liquid force law: unknown value capillary: expected one of mikami, willett.*",
                command(dry + " liquid capillary surface_tension 0.07 contact_angle 0"););
   TEST_FAILURE(".*pair_coeff liquid: contact_angle must be in \\[0, 180\\) degrees, got 190.*",
                command(dry + " liquid mikami surface_tension 0.07 contact_angle 190"););
@@ -279,9 +279,9 @@ TEST_F(PairLiquidTest, BadInput)
   TEST_FAILURE(".*keyword contact_angle is required.*",
                command(dry + " liquid mikami surface_tension 0.07"););
   TEST_FAILURE(".*needs the liquid sub-model.*", command(dry););
-  TEST_FAILURE(".*unknown rupture law bond.*",
+  TEST_FAILURE(".*pair_coeff liquid rupture: unknown value bond: expected one of mikami, lian.*",
                command(dry + " liquid mikami surface_tension 0.07 contact_angle 0 rupture bond"););
-  TEST_FAILURE(".*unknown transfer rule all.*",
+  TEST_FAILURE(".*pair_coeff liquid transfer: unknown value all: expected one of radius, half.*",
                command(dry + " liquid mikami surface_tension 0.07 contact_angle 0 transfer all"););
   TEST_FAILURE(".*two contact angles are for unlike types.*",
                command(dry + " liquid mikami surface_tension 0.07 contact_angle 0 60"););

@@ -1,0 +1,65 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+// Settings of the liquid-bridge sub-model ("liquid <law> keyword value ..."), shared by
+// pair_style granular/liquid and the liquid wall fixes, and their parser.
+
+#ifndef LMP_GRANULAR_LIQUID_SETTINGS_H
+#define LMP_GRANULAR_LIQUID_SETTINGS_H
+
+#include "liquid_bridge_laws.h"
+
+#include <functional>
+#include <string>
+
+namespace LAMMPS_NS {
+
+class LAMMPS;
+
+struct LiquidBridgeSettings {
+  // values beyond the kernel enums: the exact Young-Laplace tables
+  static constexpr int FORCE_YOUNG_LAPLACE = 100;
+  static constexpr int RUPTURE_EXACT = 100;
+  static constexpr int TRANSFER_NECK = 100;
+  enum { WETTING_DEFAULT, WETTING_FILM, WETTING_LATTICE };
+
+  int set;                    // 1 if given by the input, 2 if mixed, 0 if not defined
+  int wet;                    // 0 = "liquid none": no bridges
+  int force_law;              // GranularLiquid::ForceLaw or FORCE_YOUNG_LAPLACE
+  int mikami_coefficients;    // GranularLiquid::MikamiCoefficients
+  int angle_combination;      // GranularLiquid::AngleCombination
+  int rupture_law;            // GranularLiquid::RuptureLaw or RUPTURE_EXACT
+  int transfer_rule;          // GranularLiquid::TransferRule or TRANSFER_NECK
+  int drop_mode;              // GranularLiquid::DropShapeMode
+  int wetting;                // WETTING_*: film or lattice for the first type
+  double surface_tension;     // gamma (force/length)
+  double theta_i, theta_j;    // contact angles of the two surfaces (radians)
+  double max_volume;          // largest bridge the neighbor cutoff must cover (< 0: auto)
+
+  GranularLiquid::BridgeLawOptions law_options() const;
+  bool uses_tables() const
+  {
+    return force_law == FORCE_YOUNG_LAPLACE || rupture_law == RUPTURE_EXACT ||
+        transfer_rule == TRANSFER_NECK;
+  }
+  // the same physical law (everything but the contact angles and max_volume)
+  bool same_law(const LiquidBridgeSettings &other) const;
+};
+
+// Parses "liquid <law> keyword value ..." starting at arg[iarg] == "liquid". Keywords the
+// caller adds are handed to extra(iarg), which returns the index after them or -1 if it
+// does not know the keyword. who names the command in error messages. nangles = number of
+// contact angles given (1 or 2). Returns narg.
+int parse_liquid_settings(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg,
+                          LiquidBridgeSettings &settings, int &nangles,
+                          const std::function<int(int)> &extra = nullptr);
+
+}    // namespace LAMMPS_NS
+
+#endif

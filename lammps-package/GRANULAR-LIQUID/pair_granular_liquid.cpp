@@ -727,10 +727,16 @@ void PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_
 
 double PairGranularLiquid::cap_contribution(int i, const double *n_world, double r_partner)
 {
+  return take_cap(i, n_world, GL::shi_mccarthy_cos_cap_angle(atom->radius[i], r_partner));
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::take_cap(int i, const double *n_world, double cos_alpha)
+{
   double *liq = AtomVecSphereLiquid::require(lmp, "pair granular/liquid")->get_liquid()[i];
-  const double ri = atom->radius[i];
   if (!uses_lattice(atom->type[i])) {
-    const double fraction = GL::shi_mccarthy_fraction(ri, r_partner);
+    const double fraction = 0.5 * (1.0 - cos_alpha);
     double taken = 0.0;
     for (int k = 0; k < npoints; ++k) {
       const double share = fraction * liq[k];
@@ -741,7 +747,7 @@ double PairGranularLiquid::cap_contribution(int i, const double *n_world, double
   }
   double n_body[3];
   GL::world_to_body(atom->quat[i], n_world, n_body);
-  return GL::take_lattice_contribution(*lattice, liq, n_body, ri, r_partner, scratch_indices);
+  return GL::take_cap_liquid(*lattice, liq, n_body, cos_alpha, scratch_indices);
 }
 
 /* ----------------------------------------------------------------------

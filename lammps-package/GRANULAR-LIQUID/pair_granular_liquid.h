@@ -54,6 +54,17 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // liquid-bridge model of one type pair (theta_i: surface of the first type)
   using BridgeParams = LiquidBridgeSettings;
 
+  // particle-side liquid operations, also used by the liquid wall fixes (owned atoms only):
+  // take the liquid of the cap of half angle alpha (cos_alpha) around world direction n
+  // (lattice) or the cap's share (1 - cos alpha)/2 of every point (film); return it
+  double take_cap(int i, const double *n_world, double cos_alpha);
+  // add volume as a drop around world direction n (lattice, theta > 0) or spread it evenly
+  void deposit(int i, const double *n_world, double volume, double theta);
+  // per-type particle properties given in the I I pair_coeff
+  bool uses_lattice(int type) const;
+  double particle_contact_angle(int type) const { return params[type][type].theta_i; }
+  int lattice_points() const { return npoints; }
+
  protected:
   static constexpr int LIQUID_SLOTS = 2;    // bridge liquid given by the lower / higher tag
 
@@ -78,9 +89,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
 
   void allocate_liquid();
   void parse_liquid(int, char **, int, int, int, int, int);
-  bool uses_lattice(int type) const;
   double cap_contribution(int i, const double *n_world, double r_partner);
-  void deposit(int i, const double *n_world, double volume, double theta);
   double capillary_force(const BridgeParams &, double gap, double volume, double ri,
                          double rj) const;
   double rupture_distance(const BridgeParams &, double volume, double ri, double rj) const;

@@ -103,7 +103,8 @@ int LAMMPS_NS::parse_liquid_settings(LAMMPS *lmp, const std::string &who, int na
   bp.mikami_coefficients = static_cast<int>(GL::MikamiCoefficients::LOG10_READING);
   bp.angle_combination = static_cast<int>(GL::AngleCombination::MEAN_COSINE);
   bp.rupture_law = -1;
-  bp.transfer_rule = static_cast<int>(GL::TransferRule::RADIUS_CUBED);
+  // the exact neck split is the default: the only rule that knows unlike contact angles
+  bp.transfer_rule = LiquidBridgeSettings::TRANSFER_NECK;
   bp.drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
   bp.wetting = LiquidBridgeSettings::WETTING_DEFAULT;
   bp.surface_tension = -1.0;

@@ -33,6 +33,7 @@
 #include "granular_model.h"
 #include "gran_sub_mod_normal.h"
 #include "liquid_bridge_laws.h"
+#include "liquid_bridge_table.h"
 #include "liquid_bridge_volume.h"
 #include "liquid_drop.h"
 #include "liquid_lattice.h"
@@ -68,7 +69,14 @@ static constexpr int EVENT_SIZE = 10;
 static constexpr int REPLY_SIZE = 4;    // tag_lo, tag_hi, side (0 = lo, 1 = hi), volume
 static constexpr double RUPTURE = 0.0;  // ruptures are processed before formations
 static constexpr double FORMATION = 1.0;
-enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NEXTRA };
+enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NOUTSIDE, NEXTRA };
+
+// exact tables cover V up to this multiple of the larger radius cubed (the solver's checked
+// range); beyond, the closed-form laws take over and the bridge is counted in output 6
+static constexpr double TABLE_MAX_REDUCED_VOLUME = 0.05;
+static constexpr double TABLE_VOLUME_DECADES = 4.0;
+static constexpr double RADIUS_TOLERANCE = 1.0e-9;
+static constexpr double BIG_RADIUS = 1.0e300;
 
 /* ---------------------------------------------------------------------- */
 
@@ -269,6 +277,7 @@ void PairGranularLiquid::init_style()
   const int ntypes = atom->ntypes;
   std::vector<double> rad_dynamic(ntypes + 1, 0.0), rad_frozen(ntypes + 1, 0.0);
   std::vector<double> liquid_one(ntypes + 1, 0.0);
+  std::vector<double> rad_min(ntypes + 1, BIG_RADIUS);
   for (auto &ifix : modify->get_fix_by_style("^pour|^deposit")) {
     for (int t = 1; t <= ntypes; t++) {
       int itype = t;
@@ -279,6 +288,7 @@ void PairGranularLiquid::init_style()
   double **liquid = avec->get_liquid();
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
+    rad_min[t] = std::min(rad_min[t], atom->radius[i]);
     if (atom->mask[i] & freeze_group_bit)
       rad_frozen[t] = std::max(rad_frozen[t], atom->radius[i]);
     else
@@ -290,6 +300,8 @@ void PairGranularLiquid::init_style()
   MPI_Allreduce(&rad_dynamic[1], &maxrad_dynamic[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&rad_frozen[1], &maxrad_frozen[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&liquid_one[1], &max_liquid_type[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  minrad_type.assign(ntypes + 1, 0.0);
+  MPI_Allreduce(&rad_min[1], &minrad_type[1], ntypes, MPI_DOUBLE, MPI_MIN, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -321,23 +333,35 @@ double PairGranularLiquid::init_one(int i, int j)
   std::swap(params[j][i].theta_i, params[j][i].theta_j);
 
   // the neighbor list must hold every pair until its bridge can rupture: extend the dry
-  // cutoff by the rupture distance of the largest bridge these types can form
-  if (bp.wet && cutoff_type[i][j] < 0.0 && cutoff_global < 0.0) {
-    // liquid moves between types: any particle may come to hold the largest initial load;
-    // a film gives the cap's share of it, a lattice at most all of it
-    double max_load = 0.0;
-    for (int t = 1; t <= atom->ntypes; ++t) max_load = std::max(max_load, max_liquid_type[t]);
-    const double ri = std::max(maxrad_dynamic[i], maxrad_frozen[i]);
-    const double rj = std::max(maxrad_dynamic[j], maxrad_frozen[j]);
-    if (ri > 0.0 && rj > 0.0) {
-      double vmax = bp.max_volume;
-      if (vmax <= 0.0) {
-        const double share_i = uses_lattice(i) ? 1.0 : GL::shi_mccarthy_fraction(ri, rj);
-        const double share_j = uses_lattice(j) ? 1.0 : GL::shi_mccarthy_fraction(rj, ri);
-        vmax = (share_i + share_j) * max_load;
-      }
-      if (vmax > 0.0) cutoff = ri + rj + rupture_distance(bp, vmax, ri, rj);
-    }
+  // cutoff by the rupture distance of the largest bridge these types can form.
+  // Liquid moves between types: any particle may come to hold the largest initial load;
+  // a film gives the cap's share of it, a lattice at most all of it
+  double max_load = 0.0;
+  for (int t = 1; t <= atom->ntypes; ++t) max_load = std::max(max_load, max_liquid_type[t]);
+  const double ri = std::max(maxrad_dynamic[i], maxrad_frozen[i]);
+  const double rj = std::max(maxrad_dynamic[j], maxrad_frozen[j]);
+  if (!bp.wet || !(ri > 0.0) || !(rj > 0.0)) return cutoff;
+  double vmax = bp.max_volume;
+  if (vmax <= 0.0) {
+    const double share_i = uses_lattice(i) ? 1.0 : GL::shi_mccarthy_fraction(ri, rj);
+    const double share_j = uses_lattice(j) ? 1.0 : GL::shi_mccarthy_fraction(rj, ri);
+    vmax = (share_i + share_j) * max_load;
+  }
+
+  if (bp.uses_tables()) {
+    for (int t : {i, j})
+      if (minrad_type[t] < (1.0 - RADIUS_TOLERANCE) * std::max(maxrad_dynamic[t], maxrad_frozen[t]))
+        error->all(FLERR, "Pair granular/liquid: the exact Young-Laplace tables need one radius "
+                          "per atom type, but type {} has radii from {} to {}",
+                   t, minrad_type[t], std::max(maxrad_dynamic[t], maxrad_frozen[t]));
+    build_table(std::min(i, j), std::max(i, j), i <= j ? ri : rj, i <= j ? rj : ri, vmax);
+  }
+
+  if (vmax > 0.0 && cutoff_type[i][j] < 0.0 && cutoff_global < 0.0) {
+    double reach = GL::rupture_distance(bp.law_options().rupture_law, vmax, ri, rj, bp.theta_i,
+                                        bp.theta_j);
+    reach = std::max(reach, rupture_distance(bp, i, j, vmax, ri, rj));
+    cutoff = ri + rj + reach;
   }
   return cutoff;
 }
@@ -353,20 +377,122 @@ bool PairGranularLiquid::uses_lattice(int type) const
 
 /* ---------------------------------------------------------------------- */
 
-double PairGranularLiquid::capillary_force(const BridgeParams &bp, double gap, double volume,
-                                           double ri, double rj) const
+const GL::BridgeTable *PairGranularLiquid::table_of(int itype, int jtype, bool &swapped) const
 {
+  swapped = itype > jtype;
+  const int a = swapped ? jtype : itype, b = swapped ? itype : jtype;
+  const size_t index = static_cast<size_t>(a) * (atom->ntypes + 1) + b;
+  return index < tables.size() ? tables[index].get() : nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularLiquid::capillary_force(const BridgeParams &bp, int itype, int jtype,
+                                           double gap, double volume, double ri, double rj,
+                                           bool &outside) const
+{
+  if (bp.force_law == BridgeParams::FORCE_YOUNG_LAPLACE) {
+    bool swapped;
+    const GL::BridgeTable *table = table_of(itype, jtype, swapped);
+    if (table) {
+      double force;
+      const GL::TableStatus status = table->force(volume, std::max(gap, 0.0), force);
+      if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
+        return force;
+      if (status == GL::TableStatus::RUPTURED) return 0.0;
+    }
+    outside = true;
+  }
   return GL::capillary_force(bp.law_options(), gap, volume, ri, rj, bp.theta_i, bp.theta_j,
                              bp.surface_tension);
 }
 
 /* ---------------------------------------------------------------------- */
 
-double PairGranularLiquid::rupture_distance(const BridgeParams &bp, double volume, double ri,
-                                            double rj) const
+double PairGranularLiquid::rupture_distance(const BridgeParams &bp, int itype, int jtype,
+                                            double volume, double ri, double rj) const
 {
-  return GL::rupture_distance(bp.law_options().rupture_law, volume, ri, rj,
-                              bp.theta_i, bp.theta_j);
+  if (bp.rupture_law == BridgeParams::RUPTURE_EXACT) {
+    bool swapped;
+    const GL::BridgeTable *table = table_of(itype, jtype, swapped);
+    double separation;
+    if (table) {
+      const GL::TableStatus status = table->rupture_distance(volume, separation);
+      if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
+        return separation;
+    }
+  }
+  return GL::rupture_distance(bp.law_options().rupture_law, volume, ri, rj, bp.theta_i,
+                              bp.theta_j);
+}
+
+/* ----------------------------------------------------------------------
+   fraction of a ruptured bridge's volume that goes to atom i (type itype)
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::split(const BridgeParams &bp, int itype, int jtype, double volume,
+                               double ri, double rj, double ci, double cj, double &vi,
+                               double &vj) const
+{
+  GL::TransferInput in;
+  in.ri = ri;
+  in.rj = rj;
+  in.contribution_i = ci;
+  in.contribution_j = cj;
+  auto rule = static_cast<GL::TransferRule>(bp.transfer_rule);
+  if (bp.transfer_rule == BridgeParams::TRANSFER_NECK) {
+    // outside the exact table the split by particle volume takes over
+    rule = GL::TransferRule::RADIUS_CUBED;
+    bool swapped;
+    const GL::BridgeTable *table = table_of(itype, jtype, swapped);
+    double fraction;
+    if (table) {
+      const GL::TableStatus status = swapped ? table->neck_fraction_j(volume, fraction)
+                                             : table->neck_fraction_i(volume, fraction);
+      if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE) {
+        rule = GL::TransferRule::NECK_SPLIT;
+        in.neck_fraction_i = fraction;
+      }
+    }
+  }
+  GL::split_bridge(rule, in, volume, vi, vj);
+}
+
+/* ----------------------------------------------------------------------
+   exact Young-Laplace table of type pair (i <= j), rebuilt only if its inputs changed
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double vmax)
+{
+  const BridgeParams &bp = params[i][j];
+  const double rbig = std::max(ri, rj);
+  const double vtop = std::min(vmax, TABLE_MAX_REDUCED_VOLUME * rbig * rbig * rbig);
+  const double vbottom = vtop * std::pow(10.0, -TABLE_VOLUME_DECADES);
+  const std::vector<double> key = {ri, rj, bp.theta_i, bp.theta_j, bp.surface_tension, vtop};
+  const size_t index = static_cast<size_t>(i) * (atom->ntypes + 1) + j;
+  tables.resize(static_cast<size_t>(atom->ntypes + 1) * (atom->ntypes + 1));
+  table_keys.resize(tables.size());
+  if (tables[index] && table_keys[index] == key) return;
+  if (!(vtop > 0.0)) {
+    tables[index].reset();
+    return;
+  }
+  try {
+    tables[index] = std::make_unique<GL::BridgeTable>(
+        GL::YoungLaplaceBridge(ri, rj, bp.theta_i, bp.theta_j), vbottom, vtop,
+        bp.surface_tension);
+  } catch (std::exception &e) {
+    error->all(FLERR, "Pair granular/liquid: cannot build the exact Young-Laplace table of "
+                      "types {} {} (radii {} {}, contact angles {} {} deg, volumes {} to {}): "
+                      "{}; use a closed-form law, rupture and transfer rule for these types",
+               i, j, ri, rj, bp.theta_i * RAD2DEG, bp.theta_j * RAD2DEG, vbottom, vtop,
+               e.what());
+  }
+  table_keys[index] = key;
+  if (comm->me == 0)
+    utils::logmesg(lmp, "  granular/liquid: Young-Laplace table for types {} {}: volumes {:.4g} "
+                        "to {:.4g}, built in {:.2f} s\n",
+                   i, j, vbottom, vtop, tables[index]->build_seconds());
 }
 
 /* ----------------------------------------------------------------------
@@ -461,17 +587,13 @@ void PairGranularLiquid::compute(int eflag, int vflag)
                                n_lo_hi[1], n_lo_hi[2], radius[lo], radius[hi], (double) type[lo],
                                (double) type[hi]});
         } else if (!overlap && vbridge > 0.0) {
-          const double s_rupture = rupture_distance(bp, vbridge, radius[i], radius[j]);
+          const double s_rupture =
+              rupture_distance(bp, type[i], type[j], vbridge, radius[i], radius[j]);
           const double s_cutoff = sqrt(cutsq[type[i]][type[j]]) - radsum;
           if (gap >= s_rupture || gap >= s_cutoff) {
-            GL::TransferInput in;
-            in.ri = radius[lo];
-            in.rj = radius[hi];
-            in.contribution_i = liq[0];
-            in.contribution_j = liq[1];
             double v_lo, v_hi;
-            GL::split_bridge(static_cast<GL::TransferRule>(bp.transfer_rule), in, vbridge, v_lo,
-                             v_hi);
+            split(params[type[lo]][type[hi]], type[lo], type[hi], vbridge, radius[lo], radius[hi],
+                  liq[0], liq[1], v_lo, v_hi);
             // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
             const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
             events_local.insert(events_local.end(),
@@ -486,7 +608,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   }
 
   // pass 2: forces
-  double nbridges = 0.0, vbridges = 0.0;
+  double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -568,12 +690,15 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       if (bridged) {
         const BridgeParams &bp = params[itype][jtype];
         const double gap = contact ? 0.0 : 1.0 / rinv - radius[i] - radius[j];
-        const double fcap = capillary_force(bp, gap, vbridge, radius[i], radius[j]);
+        bool outside = false;
+        const double fcap =
+            capillary_force(bp, itype, jtype, gap, vbridge, radius[i], radius[j], outside);
         // attractive, along the line of centres: on i towards j
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
         if (is_master_copy(i, j)) {
           nbridges += 1.0;
           vbridges += vbridge;
+          if (outside) noutside += 1.0;
         }
       }
 
@@ -593,6 +718,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   pvector[NFORMED] = global_share * nformed;
   pvector[NRUPTURED] = global_share * nruptured;
   pvector[NCLIPPED] = global_share * nclipped;
+  pvector[NOUTSIDE] = noutside;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -895,8 +1021,9 @@ double PairGranularLiquid::single(int i, int j, int itype, int jtype, double rsq
 
   const double r = sqrt(rsq);
   const double gap = std::max(0.0, r - atom->radius[i] - atom->radius[j]);
-  const double fcap = capillary_force(params[itype][jtype], gap, vbridge, atom->radius[i],
-                                      atom->radius[j]);
+  bool outside = false;
+  const double fcap = capillary_force(params[itype][jtype], itype, jtype, gap, vbridge,
+                                      atom->radius[i], atom->radius[j], outside);
   fforce -= factor_lj * fcap / r;
   svector[single_extra - 2] = vbridge;
   svector[single_extra - 1] = fcap;

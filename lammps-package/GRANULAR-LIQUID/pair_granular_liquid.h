@@ -25,6 +25,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 
 namespace GranularLiquid {
 class FibonacciLattice;
+class BridgeTable;
 }
 
 namespace LAMMPS_NS {
@@ -90,9 +91,21 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   void allocate_liquid();
   void parse_liquid(int, char **, int, int, int, int, int);
   double cap_contribution(int i, const double *n_world, double r_partner);
-  double capillary_force(const BridgeParams &, double gap, double volume, double ri,
-                         double rj) const;
-  double rupture_distance(const BridgeParams &, double volume, double ri, double rj) const;
+  // exact Young-Laplace tables of the type pairs i <= j that use them, and their inputs
+  std::vector<std::unique_ptr<GranularLiquid::BridgeTable>> tables;
+  std::vector<std::vector<double>> table_keys;
+  std::vector<double> minrad_type;
+  const GranularLiquid::BridgeTable *table_of(int itype, int jtype, bool &swapped) const;
+  void build_table(int i, int j, double ri, double rj, double vmax);
+
+  // the bridge laws of a type pair: exact tables where configured and in range, else the
+  // closed-form laws (outside = true when a table was configured but did not cover V)
+  double capillary_force(const BridgeParams &, int itype, int jtype, double gap, double volume,
+                         double ri, double rj, bool &outside) const;
+  double rupture_distance(const BridgeParams &, int itype, int jtype, double volume, double ri,
+                          double rj) const;
+  void split(const BridgeParams &, int itype, int jtype, double volume, double ri, double rj,
+             double ci, double cj, double &vi, double &vj) const;
   void gather(std::vector<double> &local, std::vector<double> &all);
   void process_events();
   void set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);

@@ -67,8 +67,10 @@ class PairLiquidTest : public LAMMPSTest {
     command("pair_style granular/liquid");
     const std::string dry = "hertz/material 5.4e8 0.6 0.25 damping coeff_restitution "
                             "tangential mindlin NULL 0.9258 0.5 rolling sds 1.0e3 0.0 0.01";
-    command("pair_coeff 1 1 " + dry + " liquid mikami surface_tension 0.0728 contact_angle 60");
-    command("pair_coeff 2 2 " + dry + " liquid mikami surface_tension 0.0728 contact_angle 0 " +
+    command("pair_coeff 1 1 " + dry +
+            " liquid mikami surface_tension 0.0728 contact_angle 60 transfer radius");
+    command("pair_coeff 2 2 " + dry +
+            " liquid mikami surface_tension 0.0728 contact_angle 0 transfer radius " +
             liquid_filler);
     command("timestep " + std::to_string(DT));
     command("fix spin additive move rotate 0 0 0 0 0 1 " + std::to_string(SPIN_PERIOD));
@@ -179,7 +181,7 @@ TEST_F(PairLiquidTest, PullOffFollowsTheKernelLawAndRupturesAtTheRuptureDistance
   EXPECT_EQ(lmp->atom->f[index(1)][0], 0.0);
   EXPECT_EQ(bridge_volume(), 0.0);
 
-  // transfer by particle volume (the default rule): the additive gets r1^3/(r1^3 + r2^3) = 1/9
+  // transfer by particle volume: the additive gets r1^3/(r1^3 + r2^3) = 1/9
   const double to_additive = vbridge / 9.0;
   EXPECT_NEAR(total_liquid(1), to_additive, 1e-14 * to_additive);
   EXPECT_NEAR(total_liquid(1) + total_liquid(2), filler_liquid, 1e-14 * filler_liquid);
@@ -208,6 +210,52 @@ TEST_F(PairLiquidTest, PullOffFollowsTheKernelLawAndRupturesAtTheRuptureDistance
     EXPECT_GE(cosine, std::cos(beta + 1e-3)) << "point " << k;
   }
   EXPECT_GE(wet, 1);
+}
+
+TEST_F(PairLiquidTest, YoungLaplaceBridgeOfThePaperPair)
+{
+  // exact force, rupture and neck split for the paper's filler / additive pair:
+  // Rj/Ri = 0.5, theta 0 / 60 deg, V/Ri^3 = 0.01497 (model-reference 3.4, 4.3, 6.3)
+  make_pair(5.0e-6, "wetting film");
+  BEGIN_HIDE_OUTPUT();
+  const std::string dry = "hertz/material 5.4e8 0.6 0.25 damping coeff_restitution "
+                          "tangential mindlin NULL 0.9258 0.5 rolling sds 1.0e3 0.0 0.01";
+  command("pair_coeff 1 1 " + dry + " liquid young/laplace surface_tension 0.0728 "
+          "contact_angle 60 transfer neck");
+  command("pair_coeff 2 2 " + dry + " liquid young/laplace surface_tension 0.0728 "
+          "contact_angle 0 transfer neck wetting film");
+  END_HIDE_OUTPUT();
+  const double filler_liquid = total_liquid(2);
+  move_filler(-PULL_SPEED);
+  run(1000);
+  ASSERT_EQ(nbridges(), 1.0);
+  const double vbridge = bridge_volume();
+  EXPECT_NEAR(vbridge / std::pow(R_FILLER, 3), 0.01497, 2e-5);
+  // in contact: exact force F/(pi Ri gamma) = 0.75451 (plus the Hertz repulsion, so compare
+  // just after the separation below)
+  BEGIN_HIDE_OUTPUT();
+  command("unfix pull");
+  END_HIDE_OUTPUT();
+  move_filler(PULL_SPEED);
+  run(600);
+  ASSERT_GT(gap(), 0.0);
+  ASSERT_LT(gap(), 2.0e-6);
+  const double unit = M_PI * R_FILLER * GAMMA;
+  EXPECT_NEAR(lmp->atom->f[index(1)][0] / unit, 0.75451, 0.01 * 0.75451);
+  EXPECT_EQ(lmp->force->pair->pvector[5], 0.0);    // inside the exact table
+
+  double previous_gap = gap();
+  while (nbridges() > 0.0) {
+    const double remaining = 0.181368 * R_FILLER - gap();
+    run(remaining > 300 * PULL_SPEED * DT ? 200 : 1);
+    if (nbridges() > 0.0) previous_gap = gap();
+  }
+  // exact rupture distance S_c/Ri = 0.181368 (table accuracy ~1e-3)
+  EXPECT_NEAR(gap() / R_FILLER, 0.181368, 2e-3 * 0.181368);
+  EXPECT_LT(previous_gap / R_FILLER, gap() / R_FILLER);
+  // neck split: 0.95597 of the bridge returns to the filler, the rest to the additive
+  EXPECT_NEAR(total_liquid(1) / vbridge, 1.0 - 0.95597, 1e-3);
+  EXPECT_NEAR(total_liquid(1) + total_liquid(2), filler_liquid, 1e-14 * filler_liquid);
 }
 
 TEST_F(PairLiquidTest, ApproachWithoutContactFormsNoBridge)

@@ -1,0 +1,576 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Liquid bridges between particles and flat granular walls: the dry wall
+   contact of fix wall/gran plus a capillary bridge that forms at first
+   contact from the liquid on the particle's cap facing the wall, acts
+   until the sphere-plane rupture distance and then returns to the particle
+   as a drop (or partly to the wall's reservoir, which re-wets later bridges).
+
+   Walls act on owned atoms only, so the particle side needs no communication;
+   events are still gathered on all ranks and applied in atom-ID order, so
+   that the shared reservoir and the counters agree on every rank and results
+   do not depend on the decomposition.
+------------------------------------------------------------------------- */
+
+#include "fix_wall_gran_liquid.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_wall.h"
+#include "force.h"
+#include "granular_model.h"
+#include "gran_sub_mod.h"
+#include "liquid_bridge_laws.h"
+#include "liquid_bridge_volume.h"
+#include "math_const.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "pair_granular_liquid.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <tuple>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using MathConst::DEG2RAD;
+using MathConst::MY_PI;
+
+namespace GL = GranularLiquid;
+
+static constexpr double BIG = 1.0e20;
+// event records: kind, tag, key (contact slot or wall id), volume, n (particle -> wall)
+static constexpr int EVENT_SIZE = 7;
+static constexpr int REPLY_SIZE = 3;    // tag, slot, volume given by the particle
+static constexpr double RUPTURE = 0.0;  // ruptures are processed before formations
+static constexpr double FORMATION = 1.0;
+
+enum { XPLANE = 0, YPLANE = 1, ZPLANE = 2 };    // as fix wall/gran
+
+/* ---------------------------------------------------------------------- */
+
+int WallLiquidBridges::liquid_start(LAMMPS *lmp, const char *who, int narg, char **arg)
+{
+  // a region may be called "liquid": skip the argument of the region keyword
+  for (int iarg = 4; iarg < narg; ++iarg)
+    if (strcmp(arg[iarg], "liquid") == 0 && strcmp(arg[iarg - 1], "region") != 0) return iarg;
+  lmp->error->all(FLERR, "Fix {} needs the liquid sub-model after the wall arguments: add "
+                  "'liquid <law> surface_tension <gamma> contact_angle <theta_wall>' "
+                  "(or 'liquid none')", who);
+  return narg;
+}
+
+/* ----------------------------------------------------------------------
+   liquid <law> surface_tension G contact_angle THETA_WALL [keywords of the pair style]
+     [wall_cap_angle A] [wall_liquid none | keep SHARE]
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::parse(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg)
+{
+  Error *error = lmp->error;
+  wall_cap_angle = GL::DEFAULT_WALL_CAP_ANGLE;
+  wall_liquid = WALL_LIQUID_NONE;
+  wall_share = 0.0;
+  reservoir = nformed = nruptured = 0.0;
+  pair = nullptr;
+
+  auto wall_keywords = [&](int i) -> int {
+    const std::string kw = arg[i];
+    if (kw == "wall_cap_angle") {
+      if (i + 2 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_cap_angle", error);
+      const double degrees = utils::numeric(FLERR, arg[i + 1], false, lmp);
+      if (!(degrees >= 0.0 && degrees <= 90.0))
+        error->all(FLERR, i + 1, "{} liquid: wall_cap_angle must be in [0, 90] degrees, got {}",
+                   who, arg[i + 1]);
+      wall_cap_angle = degrees * DEG2RAD;
+      return i + 2;
+    }
+    if (kw == "wall_liquid") {
+      if (i + 2 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_liquid", error);
+      const std::string mode = arg[i + 1];
+      if (mode == "none") {
+        wall_liquid = WALL_LIQUID_NONE;
+        wall_share = 0.0;
+        return i + 2;
+      }
+      if (mode != "keep")
+        error->all(FLERR, i + 1, "{} liquid wall_liquid: unknown value {}: expected none or keep",
+                   who, mode);
+      if (i + 3 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_liquid keep", error);
+      wall_liquid = WALL_LIQUID_KEEP;
+      wall_share = utils::numeric(FLERR, arg[i + 2], false, lmp);
+      if (!(wall_share >= 0.0 && wall_share < 1.0))
+        error->all(FLERR, i + 2, "{} liquid wall_liquid keep: share must be in [0, 1), got {}",
+                   who, arg[i + 2]);
+      return i + 3;
+    }
+    return -1;
+  };
+
+  int nangles = 0;
+  parse_liquid_settings(lmp, who, narg, arg, iarg, settings, nangles, wall_keywords);
+  cos_wall_cap = cos(wall_cap_angle);
+
+  if (!settings.wet) return;
+  if (settings.force_law == LiquidBridgeSettings::FORCE_YOUNG_LAPLACE)
+    error->all(FLERR, iarg + 1, "{} liquid: force law young/laplace is not yet supported for "
+               "walls: use mikami, willett or willett/numeric", who);
+  if (settings.rupture_law == LiquidBridgeSettings::RUPTURE_EXACT)
+    error->all(FLERR, "{} liquid: rupture exact is not yet supported for walls: use mikami, lian "
+               "or willett", who);
+  if (nangles != 1)
+    error->all(FLERR, "{} liquid: give one contact_angle, the wall's; the particle's comes from "
+               "pair_coeff of pair style granular/liquid", who);
+  if (settings.wetting != LiquidBridgeSettings::WETTING_DEFAULT)
+    error->all(FLERR, "{} liquid: wetting film/lattice is a particle property: set it in the "
+               "pair_coeff of pair style granular/liquid", who);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model_beyond_contact)
+{
+  pair = dynamic_cast<PairGranularLiquid *>(lmp->force->pair);
+  if (!pair)
+    lmp->error->all(FLERR, Error::NOLASTLINE, "Fix {} requires pair style granular/liquid: it "
+                    "provides the particles' contact angle and liquid storage", who);
+  if (dry_model_beyond_contact)
+    lmp->error->all(FLERR, Error::NOLASTLINE, "Fix {} needs a dry normal model that acts only in "
+                    "contact (e.g. hertz/material)", who);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double WallLiquidBridges::force(double gap, double volume, double radius, int type) const
+{
+  return GL::capillary_force_wall(settings.law_options(), gap, volume, radius,
+                                  pair->particle_contact_angle(type), settings.theta_i,
+                                  settings.surface_tension);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double WallLiquidBridges::rupture_distance(double volume, double radius, int type) const
+{
+  return GL::rupture_distance_wall(settings.law_options().rupture_law, volume, radius,
+                                   pair->particle_contact_angle(type), settings.theta_i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::add_formation(double tag, int slot, const double *n)
+{
+  events_local.insert(events_local.end(), {FORMATION, tag, (double) slot, 0.0, n[0], n[1], n[2]});
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::add_rupture(double tag, int key, double volume, const double *n)
+{
+  events_local.insert(events_local.end(), {RUPTURE, tag, (double) key, volume, n[0], n[1], n[2]});
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::gather(LAMMPS *lmp, std::vector<double> &local, std::vector<double> &all)
+{
+  MPI_Comm world = lmp->world;
+  const int nprocs = lmp->comm->nprocs;
+  int nmine = static_cast<int>(local.size());
+  recvcounts.resize(nprocs);
+  displs.resize(nprocs);
+  MPI_Allgather(&nmine, 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);
+  int total = 0;
+  for (int p = 0; p < nprocs; ++p) {
+    displs[p] = total;
+    total += recvcounts[p];
+  }
+  all.resize(total);
+  if (total > 0)
+    MPI_Allgatherv(local.data(), nmine, MPI_DOUBLE, all.data(), recvcounts.data(), displs.data(),
+                   MPI_DOUBLE, world);
+}
+
+/* ----------------------------------------------------------------------
+   ruptures first (the particle gets its share as a drop, the wall keeps the rest),
+   then formations (the particle's cap, plus the wall's re-wetting share in keep mode),
+   each in the order of (atom ID, key) on every rank
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, int)> &history)
+{
+  gather(lmp, events_local, events_all);
+  events_local.clear();
+  const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
+  if (nevents == 0) return;
+
+  std::vector<int> order(nevents);
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [this](int e) {
+    const double *rec = &events_all[EVENT_SIZE * e];
+    return std::make_tuple(rec[0], (tagint) rec[1], (int) rec[2]);
+  };
+  std::sort(order.begin(), order.end(), [&key](int a, int b) { return key(a) < key(b); });
+
+  Atom *atom = lmp->atom;
+  const int nlocal = atom->nlocal;
+  auto owned = [atom, nlocal](double tag) {
+    const int i = atom->map((tagint) tag);
+    return (i >= 0 && i < nlocal) ? i : -1;
+  };
+
+  replies_local.clear();
+  bool any_formation = false;
+  for (int e : order) {
+    const double *rec = &events_all[EVENT_SIZE * e];
+    const int i = owned(rec[1]);
+    const double *n = rec + 4;
+    if (rec[0] == RUPTURE) {
+      const double volume = rec[3];
+      const double to_wall = (wall_liquid == WALL_LIQUID_KEEP) ? wall_share * volume : 0.0;
+      reservoir += to_wall;
+      if (i >= 0)
+        pair->deposit(i, n, volume - to_wall, pair->particle_contact_angle(atom->type[i]));
+      nruptured += 1.0;
+    } else {
+      any_formation = true;
+      if (i >= 0) {
+        const double given = pair->take_cap(i, n, cos_wall_cap);
+        replies_local.insert(replies_local.end(), {rec[1], rec[2], given});
+      }
+    }
+  }
+  if (!any_formation) return;
+
+  // the wall re-wets in proportion to what the particle gives: share S of the bridge comes
+  // from the reservoir, as long as it lasts (the bridge splits the same way at rupture)
+  gather(lmp, replies_local, replies_all);
+  const int nreplies = static_cast<int>(replies_all.size()) / REPLY_SIZE;
+  order.resize(nreplies);
+  std::iota(order.begin(), order.end(), 0);
+  auto reply_key = [this](int r) {
+    const double *rep = &replies_all[REPLY_SIZE * r];
+    return std::make_pair((tagint) rep[0], (int) rep[1]);
+  };
+  std::sort(order.begin(), order.end(),
+            [&reply_key](int a, int b) { return reply_key(a) < reply_key(b); });
+  for (int r : order) {
+    const double *rep = &replies_all[REPLY_SIZE * r];
+    double from_wall = 0.0;
+    if (wall_liquid == WALL_LIQUID_KEEP && rep[2] > 0.0) {
+      from_wall = std::min(reservoir, rep[2] * wall_share / (1.0 - wall_share));
+      reservoir -= from_wall;
+    }
+    const double volume = rep[2] + from_wall;
+    if (volume > 0.0) nformed += 1.0;
+    const int i = owned(rep[0]);
+    if (i >= 0) history(i, (int) rep[1])[SLOT_VOLUME] = volume;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::write_restart(FILE *fp) const
+{
+  const double values[3] = {reservoir, nformed, nruptured};
+  fwrite(values, sizeof(double), 3, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::read_restart(const char *buf)
+{
+  double values[3];
+  memcpy(values, buf, sizeof(values));
+  reservoir = values[0];
+  nformed = values[1];
+  nruptured = values[2];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double WallLiquidBridges::output(LAMMPS *lmp, int n, double nbridges_local,
+                                 double vbridges_local) const
+{
+  if (n == OUT_NBRIDGES || n == OUT_VBRIDGES) {
+    const double local = (n == OUT_NBRIDGES) ? nbridges_local : vbridges_local;
+    double all = 0.0;
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, lmp->world);
+    return all;
+  }
+  if (n == OUT_RESERVOIR) return reservoir;
+  if (n == OUT_FORMED) return nformed;
+  return nruptured;
+}
+
+/* ====================================================================== */
+
+FixWallGranLiquid::FixWallGranLiquid(LAMMPS *lmp, int narg, char **arg) :
+    FixWallGran(lmp, WallLiquidBridges::liquid_start(lmp, "wall/gran/liquid", narg, arg), arg)
+{
+  const int iliquid = WallLiquidBridges::liquid_start(lmp, "wall/gran/liquid", narg, arg);
+  if (heat_flag) error->all(FLERR, "Fix wall/gran/liquid does not support heat models");
+  liquid.parse(lmp, "fix wall/gran/liquid", narg, arg, iliquid);
+
+  vector_flag = 1;
+  size_vector = WallLiquidBridges::NOUTPUT;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+
+  // the liquid slots follow the dry model's history: grow and migrate with it
+  dry_history = model->size_history;
+  size_history = dry_history + WallLiquidBridges::NSLOTS;
+  use_history = restart_peratom = 1;
+  memory->destroy(history_one);
+  history_one = nullptr;
+  FixWallGranLiquid::grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranLiquid::init()
+{
+  FixWallGran::init();
+  liquid.init(lmp, "wall/gran/liquid", model->beyond_contact != 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranLiquid::post_force(int /*vflag*/)
+{
+  history_update = update->setupflag ? 0 : 1;
+  model->history_update = history_update;
+
+  if (neighbor->ago == 0 && fix_rigid) {
+    int tmp;
+    auto *body = (int *) fix_rigid->extract("body", tmp);
+    auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+    if (atom->nmax > nmax) {
+      memory->destroy(mass_rigid);
+      nmax = atom->nmax;
+      memory->create(mass_rigid, nmax, "wall/gran/liquid:mass_rigid");
+    }
+    for (int i = 0; i < atom->nlocal; i++)
+      mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
+  }
+
+  // wall position and velocity, as fix wall/gran
+  double wlo = lo, whi = hi;
+  double vwall[3] = {0.0, 0.0, 0.0};
+  double w0[3] = {0.0, 0.0, 0.0};
+  if (wiggle) {
+    const double phase = omega * (update->ntimestep - time_origin) * dt;
+    if (wallstyle == axis) {
+      wlo = lo + amplitude - amplitude * cos(phase);
+      whi = hi + amplitude - amplitude * cos(phase);
+    }
+    vwall[axis] = amplitude * omega * sin(phase);
+  } else if (wshear) {
+    vwall[axis] = vshear;
+  }
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega_atom = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const bool wet = liquid.wet();
+
+  // signed distance vector wall -> particle centre of the nearer wall
+  auto wall_vector = [&](int i, double *dx) {
+    dx[0] = dx[1] = dx[2] = 0.0;
+    const double del1 = x[i][wallstyle] - wlo;
+    const double del2 = whi - x[i][wallstyle];
+    dx[wallstyle] = (del1 < del2) ? del1 : -del2;
+  };
+
+  // pass 1: bridges that form or rupture in this step (none during setup, as the pair style)
+  if (wet && history_update) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      double dx[3];
+      wall_vector(i, dx);
+      const double r = fabs(dx[wallstyle]);
+      const double gap = r - radius[i];
+      double *liq = history_one[i] + dry_history;
+      double n[3] = {0.0, 0.0, 0.0};
+      n[wallstyle] = (dx[wallstyle] > 0.0) ? -1.0 : 1.0;
+      if (gap < 0.0 && liq[WallLiquidBridges::SLOT_TOUCH] == 0.0 &&
+          liq[WallLiquidBridges::SLOT_VOLUME] <= 0.0) {
+        liquid.add_formation((double) tag[i], 0, n);
+      } else if (gap >= 0.0 && liq[WallLiquidBridges::SLOT_VOLUME] > 0.0) {
+        const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
+        if (gap >= liquid.rupture_distance(volume, radius[i], type[i])) {
+          liquid.add_rupture((double) tag[i], 0, volume, n);
+          for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+        }
+      }
+    }
+    liquid.process(lmp, [this](int i, int) { return history_one[i] + dry_history; });
+  }
+
+  model->calculate_svector = 0;
+  if (peratom_flag) {
+    model->calculate_svector = 1;
+    clear_stored_contacts();
+  }
+  model->radj = 0.0;
+  model->vj = vwall;
+  model->omegaj = w0;
+
+  // pass 2: forces
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *history = history_one[i];
+    double *liq = history + dry_history;
+    const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
+    const bool bridged = volume > 0.0;
+
+    wall_vector(i, model->dx);
+    model->radi = radius[i];
+    model->radj = 0.0;
+    model->i = i;
+    model->touch = liq[WallLiquidBridges::SLOT_TOUCH] != 0.0;
+    model->history = history;
+    const bool contact = model->check_contact();
+
+    double forces[3] = {0.0, 0.0, 0.0};
+    const double r = fabs(model->dx[wallstyle]);
+    if (contact) {
+      // during setup a new contact is not marked, so that its bridge forms in the first step
+      if (history_update || bridged) liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
+      double meff = rmass[i];
+      if (fix_rigid && mass_rigid[i] > 0.0) meff = mass_rigid[i];
+      model->meff = meff;
+      model->vi = v[i];
+      model->omegai = omega_atom[i];
+      model->calculate_forces();
+      MathExtra::copy3(model->forces, forces);
+      MathExtra::add3(torque[i], model->torquesi, torque[i]);
+    } else {
+      // apart: no dry law; its history starts afresh at the next contact
+      for (int m = 0; m < dry_history; m++) history[m] = 0.0;
+      if (!bridged) {
+        liq[WallLiquidBridges::SLOT_TOUCH] = 0.0;
+        continue;
+      }
+      liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
+    }
+
+    if (bridged && r > 0.0) {
+      const double gap = contact ? 0.0 : r - radius[i];
+      const double fcap = liquid.force(gap, volume, radius[i], type[i]);
+      // attraction towards the wall, along the wall normal
+      for (int d = 0; d < 3; ++d) forces[d] -= fcap * model->dx[d] / r;
+      for (int d = 0; d < 3; ++d) liq[WallLiquidBridges::SLOT_NX + d] = -model->dx[d] / r;
+    }
+    MathExtra::add3(f[i], forces, f[i]);
+
+    if (peratom_flag) {
+      array_atom[i][0] = 1.0;
+      for (int d = 0; d < 3; ++d) {
+        array_atom[i][1 + d] = forces[d];
+        array_atom[i][4 + d] = x[i][d] - model->dx[d];
+      }
+      array_atom[i][7] = radius[i];
+      if (contact)
+        for (int n = 0; n < model->nsvector; n++) array_atom[i][8 + n] = model->svector[n];
+    }
+  }
+
+  update_wall_image(wlo, whi);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranLiquid::update_wall_image(double wlo, double whi)
+{
+  static constexpr int LO[3] = {FixWall::XLO, FixWall::YLO, FixWall::ZLO};
+  static constexpr int HI[3] = {FixWall::XHI, FixWall::YHI, FixWall::ZHI};
+  int m = 0;
+  if (lo != -BIG) FixWall::update_image_plane(m++, LO[wallstyle], wlo, imgparms, domain);
+  if (hi != BIG) FixWall::update_image_plane(m++, HI[wallstyle], whi, imgparms, domain);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallGranLiquid::compute_vector(int n)
+{
+  double nbridges = 0.0, vbridges = 0.0;
+  if (n == WallLiquidBridges::OUT_NBRIDGES || n == WallLiquidBridges::OUT_VBRIDGES) {
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double volume = history_one[i][dry_history + WallLiquidBridges::SLOT_VOLUME];
+      if (volume > 0.0) {
+        nbridges += 1.0;
+        vbridges += volume;
+      }
+    }
+  }
+  return liquid.output(lmp, n, nbridges, vbridges);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallGranLiquid::liquid_held()
+{
+  double local = (comm->me == 0) ? liquid.reservoir : 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double volume = history_one[i][dry_history + WallLiquidBridges::SLOT_VOLUME];
+    if (volume > 0.0) local += volume;
+  }
+  double all = 0.0;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranLiquid::attribute_liquid(double *per_atom, Attribution how)
+{
+  // a wall bridge belongs to its particle under every rule; the reservoir to nobody
+  if (how == ATTRIBUTE_NONE) return;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double volume = history_one[i][dry_history + WallLiquidBridges::SLOT_VOLUME];
+    if (volume > 0.0) per_atom[i] += volume;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranLiquid::write_restart(FILE *fp)
+{
+  if (comm->me) return;
+  const int size = liquid.restart_size();
+  fwrite(&size, sizeof(int), 1, fp);
+  liquid.write_restart(fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranLiquid::restart(char *buf)
+{
+  liquid.read_restart(buf);
+}

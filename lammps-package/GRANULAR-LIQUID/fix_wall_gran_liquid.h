@@ -1,0 +1,102 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/gran/liquid,FixWallGranLiquid);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_WALL_GRAN_LIQUID_H
+#define LMP_FIX_WALL_GRAN_LIQUID_H
+
+#include "fix_wall_gran.h"
+#include "granular_liquid_settings.h"
+#include "liquid_holder.h"
+
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairGranularLiquid;
+
+// The liquid-bridge sub-model of a granular wall, shared by fix wall/gran/liquid and
+// fix wall/gran/region/liquid: settings, laws, the wall reservoir, counters and the
+// deterministic processing of formation and rupture events gathered from all ranks.
+class WallLiquidBridges {
+ public:
+  // per-contact values appended to the wall history of the dry model
+  enum { SLOT_TOUCH, SLOT_VOLUME, SLOT_NX, SLOT_NY, SLOT_NZ, NSLOTS };
+  enum { WALL_LIQUID_NONE, WALL_LIQUID_KEEP };
+  enum { OUT_NBRIDGES, OUT_VBRIDGES, OUT_RESERVOIR, OUT_FORMED, OUT_RUPTURED, NOUTPUT };
+
+  // index of the "liquid" keyword in arg: the wall/gran arguments end before it
+  static int liquid_start(LAMMPS *lmp, const char *who, int narg, char **arg);
+
+  void parse(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg);
+  void init(LAMMPS *lmp, const std::string &who, bool dry_model_beyond_contact);
+
+  bool wet() const { return settings.wet != 0; }
+  // sphere-plane capillary force and rupture distance of a bridge of volume V to particle i
+  double force(double gap, double volume, double radius, int type) const;
+  double rupture_distance(double volume, double radius, int type) const;
+
+  // events found by the owner of particle tag; slot identifies the contact on the owner
+  void add_formation(double tag, int slot, const double *n_to_wall);
+  void add_rupture(double tag, int key, double volume, const double *n_to_wall);
+  // applies all ranks' events in the order (ruptures, formations) x atom ID x key;
+  // history(i, slot) returns the liquid slots of contact slot of owned atom i
+  void process(LAMMPS *lmp, const std::function<double *(int, int)> &history);
+
+  void write_restart(FILE *fp) const;
+  int restart_size() const { return 3 * sizeof(double); }
+  void read_restart(const char *buf);
+  // collective: number of bridges and their liquid from the local sums
+  double output(LAMMPS *lmp, int n, double nbridges_local, double vbridges_local) const;
+
+  LiquidBridgeSettings settings;
+  double cos_wall_cap;          // cosine of the wall cap half angle
+  double wall_cap_angle;        // radians
+  int wall_liquid;              // WALL_LIQUID_*
+  double wall_share;            // keep: share of a ruptured bridge the wall keeps
+  double reservoir;             // liquid kept by the wall (identical on all ranks)
+  double nformed, nruptured;    // counters since the fix was defined (global)
+  PairGranularLiquid *pair;
+
+ private:
+  std::vector<double> events_local, events_all, replies_local, replies_all;
+  std::vector<int> recvcounts, displs;
+  void gather(LAMMPS *lmp, std::vector<double> &local, std::vector<double> &all);
+};
+
+class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
+ public:
+  FixWallGranLiquid(class LAMMPS *, int, char **);
+  void init() override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  double liquid_held() override;
+  void attribute_liquid(double *, Attribution) override;
+
+ protected:
+  WallLiquidBridges liquid;
+  int dry_history;    // history values of the dry model; the liquid slots follow
+  void update_wall_image(double wlo, double whi);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

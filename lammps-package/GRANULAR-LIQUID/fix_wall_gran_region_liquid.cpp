@@ -1,0 +1,369 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Liquid bridges between particles and region walls (fixed, moving or
+   rotating regions, unions of regions): fix wall/gran/region plus the liquid
+   bridge of fix wall/gran/liquid, per region contact.
+
+   Contacts are searched up to twice the rupture distance of the atom's
+   largest bridge, so a rupture is seen with the current geometry. A bridged
+   contact that the region no longer reports (the atom left the region, the
+   wall face disappeared) is never dropped silently: it ruptures with its last
+   direction, and its liquid goes back as for any rupture.
+------------------------------------------------------------------------- */
+
+#include "fix_wall_gran_region_liquid.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "granular_model.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "region.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+
+static constexpr double SEARCH_FACTOR = 2.0;    // contact search: radius + 2 S_c(largest bridge)
+
+/* ---------------------------------------------------------------------- */
+
+FixWallGranRegionLiquid::FixWallGranRegionLiquid(LAMMPS *lmp, int narg, char **arg) :
+    FixWallGranRegion(lmp,
+                      WallLiquidBridges::liquid_start(lmp, "wall/gran/region/liquid", narg, arg),
+                      arg),
+    nclipped(0.0)
+{
+  const int iliquid = WallLiquidBridges::liquid_start(lmp, "wall/gran/region/liquid", narg, arg);
+  if (heat_flag) error->all(FLERR, "Fix wall/gran/region/liquid does not support heat models");
+  liquid.parse(lmp, "fix wall/gran/region/liquid", narg, arg, iliquid);
+
+  vector_flag = 1;
+  size_vector = WallLiquidBridges::NOUTPUT;
+  global_freq = 1;
+  extvector = 0;
+
+  // the liquid slots follow the dry model's history of every region contact
+  dry_history = model->size_history;
+  size_history = dry_history + WallLiquidBridges::NSLOTS;
+  use_history = restart_peratom = 1;
+  memory->destroy(ncontact);
+  memory->destroy(walls);
+  memory->destroy(history_many);
+  ncontact = nullptr;
+  walls = nullptr;
+  history_many = nullptr;
+  FixWallGranRegion::grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) ncontact[i] = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::init()
+{
+  FixWallGranRegion::init();
+  liquid.init(lmp, "wall/gran/region/liquid", model->beyond_contact != 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::remove_slot(int i, int slot)
+{
+  const int last = ncontact[i] - 1;
+  for (int m = 0; m < size_history; m++) history_many[i][slot][m] = history_many[i][last][m];
+  walls[i][slot] = walls[i][last];
+  ncontact[i]--;
+}
+
+/* ----------------------------------------------------------------------
+   region contacts of owned atom i; matches them to the stored contacts
+   (contact_slot[ic] = history slot); with find_events, bridges whose contact
+   vanished rupture and formations / ruptures of found contacts are recorded,
+   otherwise (setup) vanished bridges are kept for the next step
+------------------------------------------------------------------------- */
+
+int FixWallGranRegionLiquid::find_contacts(int i, bool find_events)
+{
+  double **x = atom->x;
+  const double radius = atom->radius[i];
+  const int type = atom->type[i];
+  const double tag = (double) atom->tag[i];
+
+  double search = radius;
+  if (liquid.wet()) {
+    for (int m = 0; m < ncontact[i]; m++) {
+      const double volume = history_many[i][m][dry_history + WallLiquidBridges::SLOT_VOLUME];
+      if (volume > 0.0)
+        search = std::max(search, radius + SEARCH_FACTOR *
+                                           liquid.rupture_distance(volume, radius, type));
+    }
+  }
+  int nc = 0;
+  if (region->match(x[i][0], x[i][1], x[i][2]))
+    nc = region->surface(x[i][0], x[i][1], x[i][2], search);
+  if (nc > tmax) error->one(FLERR, "Too many wall/gran/region/liquid contacts for one particle");
+
+  // stored contacts the region no longer reports
+  int m = 0;
+  while (m < ncontact[i]) {
+    bool found = false;
+    for (int ic = 0; ic < nc; ic++)
+      if (region->contact[ic].iwall == walls[i][m]) found = true;
+    if (found) {
+      m++;
+      continue;
+    }
+    double *liq = history_many[i][m] + dry_history;
+    if (liq[WallLiquidBridges::SLOT_VOLUME] > 0.0) {
+      if (!find_events) {
+        m++;
+        continue;
+      }
+      liquid.add_rupture(tag, walls[i][m], liq[WallLiquidBridges::SLOT_VOLUME],
+                         liq + WallLiquidBridges::SLOT_NX);
+      nclipped += 1.0;
+    }
+    remove_slot(i, m);
+  }
+
+  // reported contacts: known ones keep their history, new ones start from zero
+  contact_slot.assign(nc, -1);
+  for (int ic = 0; ic < nc; ic++) {
+    const int iwall = region->contact[ic].iwall;
+    for (m = 0; m < ncontact[i]; m++)
+      if (walls[i][m] == iwall) contact_slot[ic] = m;
+    if (contact_slot[ic] >= 0) continue;
+    if (ncontact[i] >= tmax)
+      error->one(FLERR, "Too many wall/gran/region/liquid contacts for one particle");
+    m = ncontact[i]++;
+    walls[i][m] = iwall;
+    for (int k = 0; k < size_history; k++) history_many[i][m][k] = 0.0;
+    contact_slot[ic] = m;
+  }
+
+  if (!find_events || !liquid.wet()) return nc;
+  for (int ic = 0; ic < nc; ic++) {
+    const auto &c = region->contact[ic];
+    double *history = history_many[i][contact_slot[ic]];
+    double *liq = history + dry_history;
+    const double gap = c.r - radius;
+    const double n[3] = {-c.delx / c.r, -c.dely / c.r, -c.delz / c.r};
+    const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
+    if (gap < 0.0 && liq[WallLiquidBridges::SLOT_TOUCH] == 0.0 && volume <= 0.0) {
+      liquid.add_formation(tag, contact_slot[ic], n);
+    } else if (gap >= 0.0 && volume > 0.0 &&
+               gap >= liquid.rupture_distance(volume, radius, type)) {
+      liquid.add_rupture(tag, c.iwall, volume, n);
+      for (int k = 0; k < size_history; k++) history[k] = 0.0;
+    }
+  }
+  return nc;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::post_force(int /*vflag*/)
+{
+  history_update = update->setupflag ? 0 : 1;
+  model->history_update = history_update;
+
+  if (neighbor->ago == 0 && fix_rigid) {
+    int tmp;
+    auto *body = (int *) fix_rigid->extract("body", tmp);
+    auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+    if (atom->nmax > nmax) {
+      memory->destroy(mass_rigid);
+      nmax = atom->nmax;
+      memory->create(mass_rigid, nmax, "wall/gran/region/liquid:mass_rigid");
+    }
+    for (int i = 0; i < atom->nlocal; i++)
+      mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
+  }
+
+  // current motion of the region; set_velocity() also moves prev to this step: once per step
+  const int regiondynamic = region->dynamic_check();
+  double vwall[3] = {0.0, 0.0, 0.0};
+  double w0[3] = {0.0, 0.0, 0.0};
+  if (regiondynamic) {
+    region->prematch();
+    region->set_velocity();
+  }
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega_atom = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  // pass 1: bridges that form or rupture in this step (none during setup, as the pair style)
+  if (liquid.wet() && history_update) {
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) find_contacts(i, true);
+    liquid.process(lmp, [this](int i, int slot) { return history_many[i][slot] + dry_history; });
+  }
+
+  model->calculate_svector = 0;
+  if (peratom_flag) {
+    model->calculate_svector = 1;
+    clear_stored_contacts();
+  }
+  model->omegaj = w0;
+
+  // pass 2: forces
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int nc = find_contacts(i, false);
+
+    for (int ic = 0; ic < nc; ic++) {
+      const auto &c = region->contact[ic];
+      double *history = history_many[i][contact_slot[ic]];
+      double *liq = history + dry_history;
+      const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
+      const bool bridged = volume > 0.0;
+
+      model->dx[0] = c.delx;
+      model->dx[1] = c.dely;
+      model->dx[2] = c.delz;
+      model->radi = radius[i];
+      model->radj = c.radius;
+      model->r = c.r;
+      model->i = i;
+      model->j = ic;
+      model->touch = liq[WallLiquidBridges::SLOT_TOUCH] != 0.0;
+      model->history = history;
+      const bool contact = model->check_contact();
+
+      double forces[3] = {0.0, 0.0, 0.0};
+      if (contact) {
+        // during setup a new contact is not marked, so that its bridge forms in the first step
+        if (history_update || bridged) liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
+        if (regiondynamic) region->velocity_contact(vwall, x[i], ic);
+        model->vj = vwall;
+        double meff = rmass[i];
+        if (fix_rigid && mass_rigid[i] > 0.0) meff = mass_rigid[i];
+        model->meff = meff;
+        model->vi = v[i];
+        model->omegai = omega_atom[i];
+        model->calculate_forces();
+        MathExtra::copy3(model->forces, forces);
+        MathExtra::add3(torque[i], model->torquesi, torque[i]);
+      } else {
+        // apart: no dry law; its history starts afresh at the next contact
+        for (int k = 0; k < dry_history; k++) history[k] = 0.0;
+        if (!bridged) {
+          liq[WallLiquidBridges::SLOT_TOUCH] = 0.0;
+          continue;
+        }
+        liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
+      }
+
+      if (bridged && c.r > 0.0) {
+        // sphere-plane law: the wall's curvature is neglected for the bridge
+        const double gap = contact ? 0.0 : c.r - radius[i];
+        const double fcap = liquid.force(gap, volume, radius[i], type[i]);
+        for (int d = 0; d < 3; ++d) {
+          forces[d] -= fcap * model->dx[d] / c.r;
+          liq[WallLiquidBridges::SLOT_NX + d] = -model->dx[d] / c.r;
+        }
+      }
+      MathExtra::add3(f[i], forces, f[i]);
+
+      if (peratom_flag) {
+        array_atom[i][0] = 1.0;
+        for (int d = 0; d < 3; ++d) {
+          array_atom[i][1 + d] = forces[d];
+          array_atom[i][4 + d] = x[i][d] - model->dx[d];
+        }
+        array_atom[i][7] = radius[i];
+        if (contact)
+          for (int n = 0; n < model->nsvector; n++) array_atom[i][8 + n] = model->svector[n];
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallGranRegionLiquid::compute_vector(int n)
+{
+  double nbridges = 0.0, vbridges = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int m = 0; m < ncontact[i]; m++) {
+      const double volume = history_many[i][m][dry_history + WallLiquidBridges::SLOT_VOLUME];
+      if (volume > 0.0) {
+        nbridges += 1.0;
+        vbridges += volume;
+      }
+    }
+  }
+  return liquid.output(lmp, n, nbridges, vbridges);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallGranRegionLiquid::liquid_held()
+{
+  double local = (comm->me == 0) ? liquid.reservoir : 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < ncontact[i]; m++) {
+      const double volume = history_many[i][m][dry_history + WallLiquidBridges::SLOT_VOLUME];
+      if (volume > 0.0) local += volume;
+    }
+  double all = 0.0;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::attribute_liquid(double *per_atom, Attribution how)
+{
+  // a wall bridge belongs to its particle under every rule; the reservoir to nobody
+  if (how == ATTRIBUTE_NONE) return;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < ncontact[i]; m++) {
+      const double volume = history_many[i][m][dry_history + WallLiquidBridges::SLOT_VOLUME];
+      if (volume > 0.0) per_atom[i] += volume;
+    }
+}
+
+/* ----------------------------------------------------------------------
+   the liquid state, then the region's motion state of fix wall/gran/region
+------------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::write_restart(FILE *fp)
+{
+  if (comm->me) return;
+  int region_size = 0;
+  region->length_restart_string(region_size);
+  const int size = liquid.restart_size() + region_size;
+  fwrite(&size, sizeof(int), 1, fp);
+  liquid.write_restart(fp);
+  region->write_restart(fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::restart(char *buf)
+{
+  liquid.read_restart(buf);
+  FixWallGranRegion::restart(buf + liquid.restart_size());
+}

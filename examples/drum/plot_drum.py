@@ -26,7 +26,7 @@ def read_history(path):
 def main():
     history = read_history(sys.argv[1])
     time = history["v_time"]
-    liquid = history["c_liqsum"]
+    liquid = history["v_liqsum"]
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     axes[0].plot(time, history["v_ke"], color="black")
     axes[0].set_xlabel("time [s]")
@@ -37,12 +37,14 @@ def main():
     axes[1].plot(time, drift, color="tab:blue")
     axes[1].set_xlabel("time [s]")
     axes[1].set_ylabel("relative change of total liquid")
-    axes[1].set_title("liquid budget (%.4g m$^3$)" % liquid[0])
+    axes[1].set_title("liquid budget: particles + bridges (%.4g m$^3$)" % liquid[0])
     axes[1].ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
-    axes[2].plot(time, [100 * v for v in history["c_load_add"]], label="loading $X_{w,j}$ [%]")
-    axes[2].plot(time, [100 * v for v in history["c_wet_add"]], label="wetted points $a_j$ [%]")
+    axes[2].plot(time, [100 * v for v in history["v_a_j"]], label="occupancy rate $a_j$")
+    axes[2].plot(time, [100 * v for v in history["v_y_w"]], label="water fraction $y_{w,j}$")
+    axes[2].plot(time, [100 * v for v in history["c_load_add"]], label="loading $X_{w,j}$")
     axes[2].set_xlabel("time [s]")
     axes[2].set_ylabel("additive [%]")
+    axes[2].set_yscale("symlog", linthresh=0.01)
     axes[2].set_title("additive (initially dry)")
     axes[2].legend()
     fig.tight_layout()

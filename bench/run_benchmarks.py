@@ -62,7 +62,7 @@ CASES = {
     "bed": {"deck": "in.bed", "settle": "in.bed_settle", "n": 10, "nsettle": 15000,
             "nwarm": 200, "nsteps": 3000, "variants": ALL_VARIANTS, "nprocs": [1]},
     "drum": {"deck": "in.drum", "settle": "in.drum_settle", "nfiller": 1000, "nadditive": 1000,
-             "nsettle": 30000, "nwarm": 200, "nsteps": 3000, "variants": ALL_VARIANTS,
+             "nsettle": 70000, "nwarm": 200, "nsteps": 3000, "variants": ALL_VARIANTS,
              "nprocs": [1]},
     "bed8k": {"deck": "in.bed", "settle": "in.bed_settle", "n": 16, "nsettle": 15000,
               "nwarm": 100, "nsteps": 1000, "variants": ["dry", "film", "lat151"],

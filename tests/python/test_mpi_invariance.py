@@ -93,6 +93,16 @@ class MpiInvariance(unittest.TestCase):
             for atom_id, row in self.reference.items():
                 self.assertEqual(rows[atom_id], row, "atom %d on %d ranks" % (atom_id, nprocs))
 
+    def test_large_lattice_migrates_intact(self):
+        # N' = 1001: an atom carries more values than LAMMPS's default exchange headroom
+        for nprocs in (1, 4):
+            run_lammps("in.migration", nprocs, self.dir, out="big%d" % nprocs, nsteps=1000,
+                       npoints=1001)
+        one = read_dump(os.path.join(self.dir, "big1.dump"))
+        four = read_dump(os.path.join(self.dir, "big4.dump"))
+        self.assertEqual(len(next(iter(one.values()))), 6 + 1 + 4 + 1001)
+        self.assertEqual(one, four)
+
     def test_restart_in_the_middle_continues_exactly(self):
         for nprocs in (1, 2):
             out = "half%d" % nprocs

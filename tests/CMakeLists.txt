@@ -1,7 +1,8 @@
 # Tests of the GRANULAR-LIQUID package, registered with ctest.
 #   unit/   : LAMMPS-independent physics kernels (fast gtest executable)
 #   lammps/ : command-level tests on LAMMPS's LAMMPSTest fixture, linked to liblammps
-#   python/ : tests that drive LAMMPS through its Python module
+#   python/ : tests that drive LAMMPS through its Python module or run lmp under mpirun
+#   hook/   : the two ways of building the package into LAMMPS
 find_package(GTest REQUIRED)
 
 file(GLOB GRANLIQ_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
@@ -15,11 +16,12 @@ set_tests_properties(unit PROPERTIES LABELS "unit")
 if(GRANLIQ_WITH_LAMMPS)
   add_subdirectory(lammps)
   add_subdirectory(python)
-endif()
 
-if(GRANLIQ_WITH_LAMMPS)
   add_test(NAME hook_configure
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hook/check_hook.sh ${GRANLIQ_LAMMPS_DIR}
                    ${PROJECT_SOURCE_DIR}/lammps-package/cmake/GranularLiquid.cmake)
-  set_tests_properties(hook_configure PROPERTIES LABELS "build")
+  add_test(NAME superbuild_source_dir
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hook/check_source_dir.sh ${PROJECT_SOURCE_DIR}
+                   ${GRANLIQ_LAMMPS_DIR})
+  set_tests_properties(hook_configure superbuild_source_dir PROPERTIES LABELS "build")
 endif()

@@ -66,12 +66,22 @@ enum { XPLANE = 0, YPLANE = 1, ZPLANE = 2 };    // as fix wall/gran
 int WallLiquidBridges::liquid_start(LAMMPS *lmp, const char *who, int narg, char **arg)
 {
   // a region may be called "liquid": skip the argument of the region keyword
-  for (int iarg = 4; iarg < narg; ++iarg)
-    if (strcmp(arg[iarg], "liquid") == 0 && strcmp(arg[iarg - 1], "region") != 0) return iarg;
-  lmp->error->all(FLERR, "Fix {} needs the liquid sub-model after the wall arguments: add "
-                  "'liquid <law> surface_tension <gamma> contact_angle <theta_wall>' "
-                  "(or 'liquid none')", who);
-  return narg;
+  int iliquid = -1;
+  for (int iarg = 4; iarg < narg && iliquid < 0; ++iarg)
+    if (strcmp(arg[iarg], "liquid") == 0 && strcmp(arg[iarg - 1], "region") != 0) iliquid = iarg;
+  if (iliquid < 0)
+    lmp->error->all(FLERR, "Fix {} needs the liquid sub-model after the wall arguments: add "
+                    "'liquid <law> surface_tension <gamma> contact_angle <theta_wall>' "
+                    "(or 'liquid none')", who);
+  for (int iarg = 4; iarg < iliquid; ++iarg)
+    if (strcmp(arg[iarg], "heat") == 0)
+      lmp->error->all(FLERR, iarg, "Fix {} does not support heat models", who);
+
+  // errors must come before the base class registers its callbacks: its destructor cannot
+  // unregister them while the fix is not yet in the fix list
+  WallLiquidBridges check;
+  check.parse(lmp, std::string("fix ") + who, narg, arg, iliquid);
+  return iliquid;
 }
 
 /* ----------------------------------------------------------------------
@@ -323,7 +333,6 @@ FixWallGranLiquid::FixWallGranLiquid(LAMMPS *lmp, int narg, char **arg) :
     FixWallGran(lmp, WallLiquidBridges::liquid_start(lmp, "wall/gran/liquid", narg, arg), arg)
 {
   const int iliquid = WallLiquidBridges::liquid_start(lmp, "wall/gran/liquid", narg, arg);
-  if (heat_flag) error->all(FLERR, "Fix wall/gran/liquid does not support heat models");
   liquid.parse(lmp, "fix wall/gran/liquid", narg, arg, iliquid);
 
   vector_flag = 1;

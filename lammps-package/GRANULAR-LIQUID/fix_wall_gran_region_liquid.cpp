@@ -48,7 +48,6 @@ FixWallGranRegionLiquid::FixWallGranRegionLiquid(LAMMPS *lmp, int narg, char **a
     nclipped(0.0)
 {
   const int iliquid = WallLiquidBridges::liquid_start(lmp, "wall/gran/region/liquid", narg, arg);
-  if (heat_flag) error->all(FLERR, "Fix wall/gran/region/liquid does not support heat models");
   liquid.parse(lmp, "fix wall/gran/region/liquid", narg, arg, iliquid);
 
   vector_flag = 1;

@@ -1,0 +1,285 @@
+// fix wall/gran/liquid and wall/gran/region/liquid: a sphere pulled off a flat wall and off a
+// moving region wall, against the kernels; liquid returned or kept; input errors.
+#include "atom.h"
+#include "atom_vec_sphere_liquid.h"
+#include "fix.h"
+#include "lammps.h"
+#include "liquid_bridge_laws.h"
+#include "modify.h"
+#include "update.h"
+
+#include "core.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using LAMMPS_NS::AtomVecSphereLiquid;
+using ::testing::ContainsRegex;
+
+namespace GL = GranularLiquid;
+
+namespace {
+
+constexpr double RADIUS = 0.92e-3;
+constexpr double GAMMA = 0.0728;
+constexpr double THETA_PARTICLE = 20.0 * M_PI / 180.0;
+constexpr double THETA_WALL = 40.0 * M_PI / 180.0;
+constexpr double DT = 1.0e-6;
+constexpr double SPEED = 0.01;
+constexpr int NPOINTS = 151;
+const std::string DRY = "hertz/material 5.4e8 0.6 0.25 damping coeff_restitution "
+                        "tangential mindlin NULL 0.9258 0.5 rolling sds 1.0e3 0.0 0.01";
+
+enum { NBRIDGES, VBRIDGES, RESERVOIR, FORMED, RUPTURED };
+
+class WallLiquidTest : public LAMMPSTest {
+ protected:
+  void SetUp() override
+  {
+    testbinary = "WallLiquidTest";
+    args = {"-log", "none", "-echo", "screen", "-nocite"};
+    LAMMPSTest::SetUp();
+  }
+
+  // one wet film bead (5 wt.% water) at height RADIUS + gap above z = 0, nothing integrated
+  void make_bead(double gap)
+  {
+    BEGIN_HIDE_OUTPUT();
+    command("units si");
+    command("atom_style sphere/liquid " + std::to_string(NPOINTS));
+    command("atom_modify map array");
+    command("boundary f f f");
+    command("comm_modify vel yes");
+    command("region box block -0.004 0.004 -0.004 0.004 -0.001 0.007");
+    command("create_box 1 box");
+    command("create_atoms 1 single 0 0 " + std::to_string(RADIUS + gap));
+    command("set type 1 diameter " + std::to_string(2 * RADIUS));
+    command("set type 1 density 2500");
+    command("set_liquid all mass_fraction 0.05 density 1000");
+    command("pair_style granular/liquid");
+    command("pair_coeff 1 1 " + DRY +
+            " liquid mikami surface_tension 0.0728 contact_angle 20 wetting film");
+    command("timestep " + std::to_string(DT));
+    command("thermo 0");
+    END_HIDE_OUTPUT();
+  }
+
+  void add_wall(const std::string &wall_args)
+  {
+    BEGIN_HIDE_OUTPUT();
+    command("fix wall all " + wall_args);
+    END_HIDE_OUTPUT();
+  }
+
+  void move_bead(double speed)
+  {
+    BEGIN_HIDE_OUTPUT();
+    command("fix move all move linear 0 0 " + std::to_string(speed));
+    // runs with "pre no" skip init(): a new fix move needs one full setup
+    command("run 0 post no");
+    END_HIDE_OUTPUT();
+  }
+
+  void run(int nsteps)
+  {
+    BEGIN_HIDE_OUTPUT();
+    command("run " + std::to_string(nsteps) + " pre no post no");
+    END_HIDE_OUTPUT();
+  }
+
+  double particle_liquid()
+  {
+    auto *avec = dynamic_cast<AtomVecSphereLiquid *>(lmp->atom->avec);
+    double sum = 0.0;
+    for (int k = 0; k < NPOINTS; ++k) sum += avec->get_liquid()[0][k];
+    return sum;
+  }
+  double wall(int n) { return lmp->modify->get_fix_by_id("wall")->compute_vector(n); }
+  double z() { return lmp->atom->x[0][2]; }
+  double fz() { return lmp->atom->f[0][2]; }
+};
+
+const GL::BridgeLawOptions MIKAMI;    // defaults: Mikami (log10 reading), Mikami rupture
+
+}    // namespace
+
+TEST_F(WallLiquidTest, PullOffFromFlatWallFollowsTheSpherePlaneLaw)
+{
+  make_bead(5.0e-6);
+  add_wall("wall/gran/liquid granular " + DRY +
+           " zplane 0.0 NULL liquid mikami surface_tension 0.0728 contact_angle 40");
+  const double initial = particle_liquid();
+  ASSERT_GT(initial, 0.0);
+
+  move_bead(-SPEED);
+  run(1000);    // 5 um gap, then 5 um of overlap
+  ASSERT_EQ(wall(NBRIDGES), 1.0);
+  EXPECT_EQ(wall(FORMED), 1.0);
+  // a film gives the share (1 - cos 30 deg)/2 of its liquid (wall cap angle default 30 deg)
+  const double vbridge = wall(VBRIDGES);
+  const double expected_volume = initial * 0.5 * (1.0 - std::cos(30.0 * M_PI / 180.0));
+  EXPECT_NEAR(vbridge, expected_volume, 1e-14 * expected_volume);
+  EXPECT_NEAR(particle_liquid() + vbridge, initial, 1e-14 * initial);
+
+  BEGIN_HIDE_OUTPUT();
+  command("unfix move");
+  END_HIDE_OUTPUT();
+  move_bead(SPEED);
+  const double s_rupture = GL::rupture_distance_wall(GL::RuptureLaw::MIKAMI, vbridge, RADIUS,
+                                                     THETA_PARTICLE, THETA_WALL);
+  ASSERT_GT(s_rupture, 1.0e-5);
+
+  int samples = 0;
+  double previous_gap = 0.0, previous_force = 1e30;
+  while (wall(NBRIDGES) > 0.0) {
+    const double remaining = s_rupture - (z() - RADIUS);
+    run(remaining > 200 * SPEED * DT ? 100 : 1);
+    if (wall(NBRIDGES) == 0.0) break;
+    previous_gap = z() - RADIUS;
+    if (previous_gap <= 0.0) continue;
+    const double expected = GL::capillary_force_wall(MIKAMI, previous_gap, vbridge, RADIUS,
+                                                     THETA_PARTICLE, THETA_WALL, GAMMA);
+    ASSERT_GT(expected, 0.0);
+    // attraction towards the wall; no dry force, friction or torque while apart
+    EXPECT_NEAR(-fz(), expected, 1e-12 * expected) << "gap " << previous_gap;
+    EXPECT_EQ(lmp->atom->f[0][0], 0.0);
+    EXPECT_EQ(lmp->atom->f[0][1], 0.0);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(lmp->atom->torque[0][d], 0.0);
+    EXPECT_LE(-fz(), previous_force);
+    previous_force = -fz();
+    samples++;
+    ASSERT_LT(samples, 100000);
+  }
+  EXPECT_GT(samples, 50);
+  // ruptured in the first step whose gap reached S_c; the whole bridge is back on the bead
+  EXPECT_LT(previous_gap, s_rupture);
+  EXPECT_GE(z() - RADIUS, s_rupture);
+  EXPECT_LT(z() - RADIUS - s_rupture, 2.0 * SPEED * DT);
+  EXPECT_EQ(fz(), 0.0);
+  EXPECT_EQ(wall(VBRIDGES), 0.0);
+  EXPECT_EQ(wall(RUPTURED), 1.0);
+  EXPECT_EQ(wall(RESERVOIR), 0.0);
+  EXPECT_NEAR(particle_liquid(), initial, 1e-14 * initial);
+}
+
+TEST_F(WallLiquidTest, KeptWallLiquidIsAReservoirThatReWets)
+{
+  make_bead(5.0e-6);
+  add_wall("wall/gran/liquid granular " + DRY +
+           " zplane 0.0 NULL liquid mikami surface_tension 0.0728 contact_angle 40 "
+           "wall_cap_angle 45 wall_liquid keep 0.25");
+  const double initial = particle_liquid();
+  const double cap = 0.5 * (1.0 - std::cos(45.0 * M_PI / 180.0));
+
+  move_bead(-SPEED);
+  run(1000);
+  const double v1 = wall(VBRIDGES);
+  EXPECT_NEAR(v1, cap * initial, 1e-14 * initial);    // the reservoir is empty at first
+  BEGIN_HIDE_OUTPUT();
+  command("unfix move");
+  END_HIDE_OUTPUT();
+  move_bead(SPEED);
+  run(60000);
+  ASSERT_EQ(wall(NBRIDGES), 0.0);
+  // the wall keeps the share 0.25 of the ruptured bridge, the bead gets the rest
+  EXPECT_NEAR(wall(RESERVOIR), 0.25 * v1, 1e-15 * v1);
+  EXPECT_NEAR(particle_liquid(), initial - 0.25 * v1, 1e-14 * initial);
+
+  // second contact: the bead gives its cap, the wall adds a third of that from its reservoir
+  BEGIN_HIDE_OUTPUT();
+  command("unfix move");
+  END_HIDE_OUTPUT();
+  move_bead(-SPEED);
+  const double before = particle_liquid();
+  const double reservoir = wall(RESERVOIR);
+  run(60000 + 500);
+  ASSERT_EQ(wall(NBRIDGES), 1.0);
+  const double given = cap * before;
+  const double from_wall = std::min(reservoir, given * 0.25 / 0.75);
+  EXPECT_NEAR(wall(VBRIDGES), given + from_wall, 1e-14 * initial);
+  EXPECT_NEAR(wall(RESERVOIR), reservoir - from_wall, 1e-15 * initial);
+  EXPECT_NEAR(particle_liquid() + wall(VBRIDGES) + wall(RESERVOIR), initial, 1e-14 * initial);
+}
+
+TEST_F(WallLiquidTest, BridgeToMovingRegionWallLivesUntilTheRuptureDistance)
+{
+  // the bead rests at gap 5 um above the plane z = 0, which rises by 10 um and then recedes
+  constexpr double GAP0 = 5.0e-6;
+  constexpr int TURN = 1000;
+  make_bead(GAP0);
+  BEGIN_HIDE_OUTPUT();
+  command(fmt::format("variable dz equal {}*({}-abs(step-{}))*{}", SPEED, TURN, TURN, DT));
+  command("region floor plane 0 0 0 0 0 1 move NULL NULL v_dz");
+  END_HIDE_OUTPUT();
+  add_wall("wall/gran/region/liquid granular " + DRY +
+           " region floor liquid mikami surface_tension 0.0728 contact_angle 40");
+  const double initial = particle_liquid();
+  run(TURN);
+  ASSERT_EQ(wall(NBRIDGES), 1.0);
+  const double vbridge = wall(VBRIDGES);
+  const double expected_volume = initial * 0.5 * (1.0 - std::cos(30.0 * M_PI / 180.0));
+  EXPECT_NEAR(vbridge, expected_volume, 1e-14 * expected_volume);
+  const double s_rupture = GL::rupture_distance_wall(GL::RuptureLaw::MIKAMI, vbridge, RADIUS,
+                                                     THETA_PARTICLE, THETA_WALL);
+
+  auto wall_gap = [&]() {
+    const double step = (double) lmp->update->ntimestep;
+    const double dz = SPEED * (TURN - std::fabs(step - TURN)) * DT;
+    return z() - dz - RADIUS;
+  };
+  int samples = 0;
+  double previous_gap = 0.0;
+  while (wall(NBRIDGES) > 0.0) {
+    run(s_rupture - wall_gap() > 200 * SPEED * DT ? 100 : 1);
+    if (wall(NBRIDGES) == 0.0) break;
+    previous_gap = wall_gap();
+    EXPECT_LT(previous_gap, s_rupture);
+    if (previous_gap <= 1.0e-9) continue;
+    const double expected = GL::capillary_force_wall(MIKAMI, previous_gap, vbridge, RADIUS,
+                                                     THETA_PARTICLE, THETA_WALL, GAMMA);
+    EXPECT_NEAR(-fz(), expected, 1e-9 * expected) << "gap " << previous_gap;
+    samples++;
+    ASSERT_LT(samples, 100000);
+  }
+  EXPECT_GT(samples, 50);
+  EXPECT_GE(wall_gap(), s_rupture * (1.0 - 1e-9));
+  EXPECT_LT(wall_gap() - s_rupture, 2.0 * SPEED * DT);
+  EXPECT_EQ(wall(RUPTURED), 1.0);
+  EXPECT_NEAR(particle_liquid(), initial, 1e-14 * initial);
+}
+
+TEST_F(WallLiquidTest, BadInputGivesClearErrors)
+{
+  make_bead(5.0e-6);
+  const std::string wall = "fix wall all wall/gran/liquid granular " + DRY + " zplane 0.0 NULL ";
+  const std::string law = "liquid mikami surface_tension 0.0728 contact_angle 40";
+  TEST_FAILURE(".*Fix wall/gran/liquid needs the liquid sub-model.*", command(wall););
+  TEST_FAILURE(".*young/laplace is not yet supported for walls.*",
+               command(wall + "liquid young/laplace surface_tension 0.07 contact_angle 40"););
+  TEST_FAILURE(".*wall_cap_angle must be in \\[0, 90\\] degrees, got 100.*",
+               command(wall + law + " wall_cap_angle 100"););
+  TEST_FAILURE(".*wall_liquid keep: share must be in \\[0, 1\\), got 1.5.*",
+               command(wall + law + " wall_liquid keep 1.5"););
+  TEST_FAILURE(".*wall_liquid: unknown value some: expected none or keep.*",
+               command(wall + law + " wall_liquid some"););
+  TEST_FAILURE(".*give one contact_angle, the wall's.*",
+               command(wall + "liquid mikami surface_tension 0.07 contact_angle 40 30"););
+  TEST_FAILURE(".*wetting film/lattice is a particle property.*",
+               command(wall + law + " wetting lattice"););
+  TEST_FAILURE(".*unknown keyword bogus.*", command(wall + law + " bogus 1"););
+  TEST_FAILURE(".*contact_angle is required.*",
+               command(wall + "liquid mikami surface_tension 0.07"););
+  TEST_FAILURE(".*Fix wall/gran/region/liquid needs the liquid sub-model.*",
+               command("fix wall all wall/gran/region/liquid granular " + DRY + " region box"););
+
+  // the particle side comes from pair style granular/liquid
+  BEGIN_HIDE_OUTPUT();
+  command("pair_style granular");
+  command("pair_coeff * * " + DRY);
+  command(wall + law);
+  END_HIDE_OUTPUT();
+  TEST_FAILURE(".*Fix wall/gran/liquid requires pair style granular/liquid.*", command("run 0"););
+}

@@ -77,6 +77,10 @@ static constexpr double TABLE_MAX_REDUCED_VOLUME = 0.05;
 static constexpr double TABLE_VOLUME_DECADES = 4.0;
 static constexpr double RADIUS_TOLERANCE = 1.0e-9;
 static constexpr double BIG_RADIUS = 1.0e300;
+// how much more liquid than its share of a uniform load a lattice cap is assumed to hold
+// when the neighbor cutoff is estimated (bridges that outgrow it rupture at the cutoff, and
+// are counted)
+static constexpr double LATTICE_CAP_HEADROOM = 4.0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -335,7 +339,7 @@ double PairGranularLiquid::init_one(int i, int j)
   // the neighbor list must hold every pair until its bridge can rupture: extend the dry
   // cutoff by the rupture distance of the largest bridge these types can form.
   // Liquid moves between types: any particle may come to hold the largest initial load;
-  // a film gives the cap's share of it, a lattice at most all of it
+  // a film gives the cap's share of it
   double max_load = 0.0;
   for (int t = 1; t <= atom->ntypes; ++t) max_load = std::max(max_load, max_liquid_type[t]);
   const double ri = std::max(maxrad_dynamic[i], maxrad_frozen[i]);
@@ -343,8 +347,10 @@ double PairGranularLiquid::init_one(int i, int j)
   if (!bp.wet || !(ri > 0.0) || !(rj > 0.0)) return cutoff;
   double vmax = bp.max_volume;
   if (vmax <= 0.0) {
-    const double share_i = uses_lattice(i) ? 1.0 : GL::shi_mccarthy_fraction(ri, rj);
-    const double share_j = uses_lattice(j) ? 1.0 : GL::shi_mccarthy_fraction(rj, ri);
+    // a lattice cap holds the cap's share of a uniform load, more where drops gathered
+    const double fi = GL::shi_mccarthy_fraction(ri, rj), fj = GL::shi_mccarthy_fraction(rj, ri);
+    const double share_i = uses_lattice(i) ? std::min(1.0, LATTICE_CAP_HEADROOM * fi) : fi;
+    const double share_j = uses_lattice(j) ? std::min(1.0, LATTICE_CAP_HEADROOM * fj) : fj;
     vmax = (share_i + share_j) * max_load;
   }
 
@@ -628,6 +634,21 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       const double *liq = history + granular_history;
       const double vbridge = liq[0] + liq[1];
       const bool bridged = vbridge > 0.0;
+
+      // most neighbors of a wet system are beyond contact and unbridged (the cutoff covers
+      // the rupture distance): dismiss them before the granular model is set up
+      if (!bridged) {
+        const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
+        const double delz = x[i][2] - x[j][2];
+        const double radsum = radius[i] + radius[j];
+        if (delx * delx + dely * dely + delz * delz >= radsum * radsum) {
+          if (touch[jj]) {
+            touch[jj] = 0;
+            for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
+          }
+          continue;
+        }
+      }
 
       model->xi = x[i];
       model->xj = x[j];

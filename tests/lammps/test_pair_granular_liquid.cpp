@@ -3,6 +3,8 @@
 #include "atom_vec_sphere_liquid.h"
 #include "force.h"
 #include "lammps.h"
+#include "modify.h"
+#include "compute.h"
 #include "liquid_bridge_laws.h"
 #include "liquid_bridge_volume.h"
 #include "liquid_drop.h"
@@ -139,6 +141,25 @@ TEST_F(PairLiquidTest, PullOffFollowsTheKernelLawAndRupturesAtTheRuptureDistance
   command("unfix pull");
   END_HIDE_OUTPUT();
   move_filler(PULL_SPEED);
+  run(600);
+
+  // per-contact output: the last two values of compute pair/local are bridge volume and force
+  const int nextra = lmp->force->pair->single_extra;
+  BEGIN_HIDE_OUTPUT();
+  command("compute contacts all pair/local p" + std::to_string(nextra - 1) + " p" +
+          std::to_string(nextra) + " cutoff type");
+  command("run 0 post no");
+  END_HIDE_OUTPUT();
+  {
+    auto *contacts = lmp->modify->get_compute_by_id("contacts");
+    ASSERT_NE(contacts, nullptr);
+    contacts->compute_local();
+    ASSERT_EQ(contacts->size_local_rows, 1);
+    ASSERT_GT(gap(), 0.0);
+    EXPECT_EQ(contacts->array_local[0][0], vbridge);
+    EXPECT_NEAR(contacts->array_local[0][1], lmp->atom->f[index(1)][0],
+                1e-12 * lmp->atom->f[index(1)][0]);
+  }
 
   GL::BridgeLawOptions opt;    // defaults: Mikami, log10 reading, mean cosine, Mikami rupture
   const double s_rupture = GL::rupture_distance(opt.rupture_law, vbridge, R_ADDITIVE, R_FILLER,

@@ -65,7 +65,7 @@ CASES = {
              "nsettle": 70000, "nwarm": 200, "nsteps": 3000, "variants": ALL_VARIANTS,
              "nprocs": [1]},
     "bed8k": {"deck": "in.bed", "settle": "in.bed_settle", "n": 16, "nsettle": 15000,
-              "nwarm": 100, "nsteps": 1000, "variants": ["dry", "film", "lat151"],
+              "nwarm": 100, "nsteps": 1000, "variants": ["dry", "empty", "film", "lat151"],
               "nprocs": [1, 2]},
 }
 QUICK = {
@@ -89,6 +89,13 @@ TARGETS = [
      "speedup"),
     ("2 ranks / 1 rank speed-up, dry (8192 beads)", "bed8k", ("dry", 2), ("dry", 1), 1.7,
      "speedup"),
+    ("2 ranks / 1 rank speed-up, empty (8192 beads)", "bed8k", ("empty", 2), ("empty", 1), 1.7,
+     "speedup"),
+    ("empty granular/liquid / dry (8192 beads, 1 rank)", "bed8k", ("empty", 1), ("dry", 1), 1.05,
+     "ratio"),
+    ("empty granular/liquid / dry (8192 beads, 2 ranks)", "bed8k", ("empty", 2), ("dry", 2), 1.05,
+     "ratio"),
+    ("film / dry (8192 beads, 2 ranks)", "bed8k", ("film", 2), ("dry", 2), 1.3, "ratio"),
     ("2 ranks / 1 rank speed-up, N'=151 (8192 beads)", "bed8k", ("lat151", 2), ("lat151", 1),
      1.7, "speedup"),
 ]
@@ -149,6 +156,35 @@ def read_dump_box(dump_path):
 
 # ------------------------------------------------------------------------------------------
 # running LAMMPS
+
+def snapshot_binary(lmp, workdir, wait=600):
+    """Copy lmp and its liblammps.so.0 into the work directory once they are stable (not
+    being relinked: non-empty and unchanged for 10 s), so that a concurrent build in the
+    build directory cannot swap the binary between the runs of one invocation."""
+    libdir = os.path.dirname(lmp)
+    files = [lmp] + [os.path.join(libdir, f) for f in ("liblammps.so.0",)
+                     if os.path.exists(os.path.join(libdir, f))]
+    t_end = time.time() + wait
+    while True:
+        stats = [os.stat(f) for f in files]
+        if all(st.st_size > 0 for st in stats) and \
+                all(time.time() - st.st_mtime > 10 for st in stats):
+            break
+        if time.time() > t_end:
+            raise RuntimeError("%s is still being rebuilt after %d s" % (lmp, wait))
+        print(" waiting for the build to finish relinking %s" % lmp, flush=True)
+        time.sleep(10)
+    bindir = os.path.join(workdir, "bin")
+    os.makedirs(bindir, exist_ok=True)
+    for f in files:
+        shutil.copy2(f, os.path.join(bindir, os.path.basename(f)))
+    after = [os.stat(f) for f in files]
+    if any(a.st_mtime != b.st_mtime or a.st_size != b.st_size for a, b in zip(stats, after)):
+        return snapshot_binary(lmp, workdir, wait)  # changed while copying: again
+    return os.path.join(bindir, os.path.basename(lmp)), \
+        {os.path.basename(f): datetime.datetime.fromtimestamp(
+            st.st_mtime, datetime.timezone.utc).isoformat() for f, st in zip(files, stats)}
+
 
 class Runner:
     def __init__(self, lmp, mpirun, workdir, verbose):
@@ -287,8 +323,16 @@ def main(argv=None):
         help="logs and the cached settled beds")
     parser.add_argument("--out", default=None, help="prefix of results (.json, .md, .png)")
     parser.add_argument("--no-plot", action="store_true")
+    parser.add_argument("--no-snapshot", action="store_true",
+                        help="run --lmp in place instead of a private copy of lmp and "
+                             "liblammps.so.0 taken at the start")
+    parser.add_argument("--from-json", default=None,
+                        help="no runs: rebuild the tables and the plot from the raw runs "
+                             "stored in a results JSON (written to --out)")
     parser.add_argument("-v", "--verbose", action="store_true")
     args = parser.parse_args(argv)
+    if args.from_json:
+        return rerender(args)
 
     reps = args.reps or (2 if args.quick else 3)
     case_names = args.cases.split(",") if args.cases else list(CASES)
@@ -298,6 +342,9 @@ def main(argv=None):
     lmp = os.path.abspath(args.lmp)
     if not os.path.exists(lmp):
         sys.exit("no LAMMPS binary at %s (use --lmp)" % lmp)
+    binary_times = None
+    if not args.no_snapshot:
+        lmp, binary_times = snapshot_binary(lmp, args.workdir)
     runner = Runner(lmp, args.mpirun, args.workdir, args.verbose)
 
     cases = {}
@@ -328,9 +375,11 @@ def main(argv=None):
             variables = {"data": cfg["data"], "nwarm": cfg["nwarm"], "nsteps": cfg["nsteps"]}
             variables.update(spec)
             tag = "%s_%s_np%d_r%d" % (case, variant, nprocs, rep)
+            load_before = os.getloadavg()[0]
             log = runner.run(cfg["deck"], nprocs, tag, variables)
             res = parse_log(log)
             res["rep"] = rep
+            res["loadavg_1min"] = [load_before, os.getloadavg()[0]]
             res["us_per_particle_step"] = 1e6 * res["loop_time"] / (res["steps"] * res["atoms"])
             if "memory_mb_per_rank" in res:
                 res["bytes_per_particle"] = (1e6 * res["memory_mb_per_rank"][1] * res["nprocs"]
@@ -342,6 +391,8 @@ def main(argv=None):
                 if "bytes_per_particle" in res else ""), flush=True)
 
     results = build_results(cases, jobs, samples, reps, args, lmp, time.time() - t_start)
+    results["meta"]["lmp_given"] = os.path.abspath(args.lmp)
+    results["meta"]["binary_mtimes"] = binary_times
     with open(out + ".json", "w") as handle:
         json.dump(results, handle, indent=1)
     md = markdown(results)
@@ -381,6 +432,17 @@ def build_results(cases, jobs, samples, reps, args, lmp, elapsed):
         runs = samples.get((case, variant, nprocs))
         return [r["loop_time"] for r in runs] if runs else None
 
+    # memory per extra particle: the slope between the 2000- and the 8192-bead bed (LAMMPS'
+    # per-rank figure has a fixed floor of several MB that dominates small systems)
+    by_key = {(c["case"], c["variant"], c["nprocs"]): c for c in configs}
+    for c in configs:
+        small, big = by_key.get(("bed", c["variant"], 1)), by_key.get(("bed8k", c["variant"], 1))
+        if small and big and "bytes_per_particle" in small and "bytes_per_particle" in big \
+                and big["atoms"] != small["atoms"]:
+            c["marginal_bytes_per_particle"] = (
+                big["bytes_per_particle"] * big["atoms"] - small["bytes_per_particle"] *
+                small["atoms"]) / (big["atoms"] - small["atoms"])
+
     ratios = []
     for label, case, num, den, limit, kind in TARGETS:
         a, b = times(case, *num), times(case, *den)
@@ -403,6 +465,7 @@ def build_results(cases, jobs, samples, reps, args, lmp, elapsed):
     return {"meta": {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(),
                      "host": platform.node(), "machine": platform.machine(), "cpus": ncpu,
                      "cpu_model": cpu_model(), "lmp": lmp, "reps": reps,
+                     "git_head": git_head(),
                      "quick": bool(args.quick), "elapsed_s": elapsed,
                      "loadavg_end": list(os.getloadavg()),
                      "command": " ".join([os.path.relpath(sys.argv[0], REPO)
@@ -410,6 +473,36 @@ def build_results(cases, jobs, samples, reps, args, lmp, elapsed):
             "cases": {c: {k: v for k, v in cfg.items() if k not in ("data",)}
                       for c, cfg in cases.items()},
             "configs": configs, "ratios": ratios}
+
+
+def rerender(args):
+    with open(args.from_json) as handle:
+        old = json.load(handle)
+    jobs = [(c["case"], c["variant"], c["nprocs"]) for c in old["configs"]]
+    samples = {(c["case"], c["variant"], c["nprocs"]): c["runs"] for c in old["configs"]}
+    cases = old["cases"]
+    fake = argparse.Namespace(quick=old["meta"]["quick"])
+    results = build_results(cases, jobs, samples, old["meta"]["reps"], fake, old["meta"]["lmp"],
+                            old["meta"]["elapsed_s"])
+    results["meta"] = old["meta"]
+    out = args.out or os.path.splitext(args.from_json)[0]
+    with open(out + ".json", "w") as handle:
+        json.dump(results, handle, indent=1)
+    md = markdown(results)
+    with open(out + ".md", "w") as handle:
+        handle.write(md)
+    print(md)
+    if not args.no_plot:
+        plot(results, out + ".png")
+    return 0
+
+
+def git_head():
+    try:
+        return subprocess.run(["git", "-C", REPO, "rev-parse", "HEAD"], capture_output=True,
+                              text=True).stdout.strip()
+    except OSError:
+        return ""
 
 
 def cpu_model():
@@ -432,21 +525,23 @@ def markdown(results):
                                                   m["elapsed_s"]), "",
              "| case | variant | N' | ranks | atoms | steps | loop time [s] | "
              "us / particle-step | Pair % | Neigh % | Comm % | Modify % | memory [kB / particle] "
-             "| bridges | events |",
-             "|---|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+             "| marginal memory [B / particle] | bridges | events |",
+             "|---|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for c in results["configs"]:
         lt, us = c["loop_time"], c["us_per_particle_step"]
         total = sum(c["breakdown"].values()) or 1.0
         pct = lambda s: 100.0 * c["breakdown"].get(s, 0.0) / total
         mem = "%.2f" % (c["bytes_per_particle"] / 1e3) if "bytes_per_particle" in c else "-"
+        marg = "%.0f" % c["marginal_bytes_per_particle"] \
+            if "marginal_bytes_per_particle" in c else "-"
         br = "%.0f" % c["bridges"] if "bridges" in c else "-"
         ev = "%.0f" % (c["formed"] + c["ruptured"]) if "formed" in c else "-"
         lines.append("| %s | %s | %d | %d | %d | %d | %.3f [%.3f - %.3f] | %.3f [%.3f - %.3f] | "
-                     "%.0f | %.0f | %.0f | %.0f | %s | %s | %s |" % (
+                     "%.0f | %.0f | %.0f | %.0f | %s | %s | %s | %s |" % (
                          c["case"], c["variant"], c["npoints"], c["nprocs"], c["atoms"],
                          c["steps"], lt["median"], lt["min"], lt["max"], us["median"], us["min"],
                          us["max"], pct("Pair"), pct("Neigh"), pct("Comm"), pct("Modify"), mem,
-                         br, ev))
+                         marg, br, ev))
     lines += ["", "| ratio | measured (ratio of medians) | paired per repetition [min - max] "
               "| target | met |", "|---|---:|---|---:|---|"]
     for r in results["ratios"]:
@@ -455,8 +550,15 @@ def markdown(results):
             r["label"], r["value"], r["paired"]["median"], r["paired"]["min"], r["paired"]["max"],
             op, r["target"], "yes" if r["met"] else "**no**"))
     lines += ["", "events = bridges formed + ruptured during the timed steps; memory = LAMMPS' "
-              "'Per MPI rank memory allocation' (avg) x ranks / atoms.", ""]
+              "'Per MPI rank memory allocation' (avg) x ranks / atoms; marginal memory = slope "
+              "between the 2000- and the 8192-bead bed. Load: 1-minute load average of the "
+              "machine during the run: %.1f - %.1f." % load_range(results), ""]
     return "\n".join(lines)
+
+
+def load_range(results):
+    loads = [l for c in results["configs"] for r in c["runs"] for l in r.get("loadavg_1min", [])]
+    return (min(loads), max(loads)) if loads else (float("nan"), float("nan"))
 
 
 def plot(results, path):

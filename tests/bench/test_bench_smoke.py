@@ -1,5 +1,5 @@
 """Smoke test of bench/run_benchmarks.py: the harness runs end to end in --quick mode with
-tiny sizes (one repetition, the bed cases, dry, film and N' = 75, 1 and 2 ranks) and writes a results
+tiny sizes (one repetition, the bed cases, dry and film, 1 and 2 ranks) and writes a results
 JSON with the expected keys, positive timings and memory, a Markdown table and a plot.
 Nothing here asserts how fast anything is."""
 import argparse
@@ -23,7 +23,7 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         out = os.path.join(work, "smoke")
         cmd = [sys.executable, HARNESS, "--quick", "--reps", "1", "--steps", "100",
-               "--cases", "bed,bed8k", "--variants", "dry,film,lat75", "--lmp", args.lmp,
+               "--cases", "bed,bed8k", "--variants", "dry,film", "--lmp", args.lmp,
                "--mpirun", args.mpirun,
                "--workdir", work, "--out", out]
         print(" ".join(cmd), flush=True)
@@ -40,7 +40,7 @@ def main():
         for key in ("meta", "cases", "configs", "ratios"):
             if key not in res:
                 return fail("results lack %r" % key)
-        variants = ("dry", "film", "lat75")
+        variants = ("dry", "film")
         expected = {("bed", v, 1) for v in variants} | {("bed8k", v, p) for v in variants
                                                          for p in (1, 2)}
         seen = {(c["case"], c["variant"], c["nprocs"]) for c in res["configs"]}

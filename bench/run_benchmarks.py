@@ -525,23 +525,21 @@ def markdown(results):
                                                   m["elapsed_s"]), "",
              "| case | variant | N' | ranks | atoms | steps | loop time [s] | "
              "us / particle-step | Pair % | Neigh % | Comm % | Modify % | memory [kB / particle] "
-             "| marginal memory [B / particle] | bridges | events |",
-             "|---|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| bridges | events |",
+             "|---|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for c in results["configs"]:
         lt, us = c["loop_time"], c["us_per_particle_step"]
         total = sum(c["breakdown"].values()) or 1.0
         pct = lambda s: 100.0 * c["breakdown"].get(s, 0.0) / total
         mem = "%.2f" % (c["bytes_per_particle"] / 1e3) if "bytes_per_particle" in c else "-"
-        marg = "%.0f" % c["marginal_bytes_per_particle"] \
-            if "marginal_bytes_per_particle" in c else "-"
         br = "%.0f" % c["bridges"] if "bridges" in c else "-"
         ev = "%.0f" % (c["formed"] + c["ruptured"]) if "formed" in c else "-"
         lines.append("| %s | %s | %d | %d | %d | %d | %.3f [%.3f - %.3f] | %.3f [%.3f - %.3f] | "
-                     "%.0f | %.0f | %.0f | %.0f | %s | %s | %s | %s |" % (
+                     "%.0f | %.0f | %.0f | %.0f | %s | %s | %s |" % (
                          c["case"], c["variant"], c["npoints"], c["nprocs"], c["atoms"],
                          c["steps"], lt["median"], lt["min"], lt["max"], us["median"], us["min"],
                          us["max"], pct("Pair"), pct("Neigh"), pct("Comm"), pct("Modify"), mem,
-                         marg, br, ev))
+                         br, ev))
     lines += ["", "| ratio | measured (ratio of medians) | paired per repetition [min - max] "
               "| target | met |", "|---|---:|---|---:|---|"]
     for r in results["ratios"]:
@@ -550,15 +548,20 @@ def markdown(results):
             r["label"], r["value"], r["paired"]["median"], r["paired"]["min"], r["paired"]["max"],
             op, r["target"], "yes" if r["met"] else "**no**"))
     lines += ["", "events = bridges formed + ruptured during the timed steps; memory = LAMMPS' "
-              "'Per MPI rank memory allocation' (avg) x ranks / atoms; marginal memory = slope "
-              "between the 2000- and the 8192-bead bed. Load: 1-minute load average of the "
-              "machine during the run: %.1f - %.1f." % load_range(results), ""]
+              "'Per MPI rank memory allocation' (avg) x ranks / atoms (LAMMPS allocates per-atom "
+              "arrays in chunks, so small systems show the chunk, not the atoms; the JSON "
+              "also has the slope between the 2000- and 8192-bead beds). Load: 1-minute load "
+              "average of the "
+              "machine during the runs: %s." % load_range(results), ""]
     return "\n".join(lines)
 
 
 def load_range(results):
     loads = [l for c in results["configs"] for r in c["runs"] for l in r.get("loadavg_1min", [])]
-    return (min(loads), max(loads)) if loads else (float("nan"), float("nan"))
+    if loads:
+        return "%.1f - %.1f" % (min(loads), max(loads))
+    end = results["meta"].get("loadavg_end")
+    return ("not recorded per run; %.1f at the end" % end[0]) if end else "not recorded"
 
 
 def plot(results, path):
@@ -570,7 +573,7 @@ def plot(results, path):
     for c in configs:
         if c["case"] not in cases:
             cases.append(c["case"])
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.8), gridspec_kw={"width_ratios": [1, 1, 1.3]})
     ax = axes[0]
     width = 0.8 / max(1, len(cases))
     variants = []
@@ -623,8 +626,8 @@ def plot(results, path):
     ys = range(len(ratios))
     colors = ["tab:green" if r["met"] else "tab:red" for r in ratios]
     ax.barh(list(ys), [r["value"] for r in ratios], color=colors,
-            xerr=[[r["value"] - r["paired"]["min"] for r in ratios],
-                  [r["paired"]["max"] - r["value"] for r in ratios]], capsize=2)
+            xerr=[[max(0.0, r["value"] - r["paired"]["min"]) for r in ratios],
+                  [max(0.0, r["paired"]["max"] - r["value"]) for r in ratios]], capsize=2)
     ax.scatter([r["target"] for r in ratios], list(ys), marker="|", s=300, color="k",
                zorder=3, label="target")
     ax.set_yticks(list(ys))

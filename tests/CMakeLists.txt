@@ -3,6 +3,7 @@
 #   lammps/ : command-level tests on LAMMPS's LAMMPSTest fixture, linked to liblammps
 #   python/ : tests that drive LAMMPS through its Python module or run lmp under mpirun
 #   hook/   : the two ways of building the package into LAMMPS
+#   bench/  : a smoke run of the benchmark harness (no timing is asserted)
 find_package(GTest REQUIRED)
 
 file(GLOB GRANLIQ_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
@@ -16,6 +17,7 @@ set_tests_properties(unit PROPERTIES LABELS "unit")
 if(GRANLIQ_WITH_LAMMPS)
   add_subdirectory(lammps)
   add_subdirectory(python)
+  add_subdirectory(bench)
 
   add_test(NAME hook_configure
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hook/check_hook.sh ${GRANLIQ_LAMMPS_DIR}

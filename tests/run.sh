@@ -7,4 +7,4 @@ build="${GRANLIQ_BUILD_DIR:-$top/build}"
 
 bash "$top/.ci/build.sh"
 cd "$build"
-ctest --output-on-failure --timeout 1500 "$@"
+ctest --output-on-failure --timeout 3600 "$@"

@@ -5,13 +5,10 @@ dump, bit for bit. The deck in.computes moves wet beads through a periodic box s
 cross rank boundaries and move between samples."""
 import math
 import os
-import subprocess
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-LMP = os.environ.get("GRANLIQ_LMP", "lmp")
-MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+from granliq_testing import HERE, run_lammps as run_deck, write_sphere_data
 
 # columns of the global file (after the step): three compute rsd blocks of 9, then
 # liquid/occupancy (3), liquid/fraction (3), liquid/budget (4)
@@ -30,34 +27,23 @@ def exact_global_columns():
 
 
 def run_lammps(nprocs, workdir, **variables):
-    cmd = [MPIEXEC, "--oversubscribe", "-np", str(nprocs), LMP, "-in",
-           os.path.join(HERE, "in.computes"), "-log", "log.%s" % variables["out"],
-           "-screen", "none", "-nocite"]
     variables.setdefault("measures_file", os.path.join(HERE, "in.computes_measures"))
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
-    if proc.returncode != 0:
-        raise RuntimeError("LAMMPS failed: %s\n%s\n%s" % (" ".join(cmd), proc.stdout, proc.stderr))
+    run_deck("in.computes", nprocs, workdir, "log.%s" % variables["out"], variables, timeout=600)
 
 
 def write_data_file(path):
     """512 beads on a jittered cubic lattice in a 2 cm periodic box, filler (r = 0.92 mm) or
     additive (r = 0.46 mm) by a hash of the atom ID; glass, 2500 kg/m^3."""
-    lines = ["LAMMPS data file: filler and additive beads", "", "512 atoms", "2 atom types", "",
-             "0 0.02 xlo xhi", "0 0.02 ylo yhi", "0 0.02 zlo zhi", "", "Atoms # sphere", ""]
-    atom_id = 0
+    atoms = []
     for ix in range(8):
         for iy in range(8):
             for iz in range(8):
-                atom_id += 1
+                atom_id = len(atoms) + 1
                 jitter = [0.0002 * math.sin(atom_id * f) for f in (1.3, 2.9, 3.1)]
                 pos = [0.0025 * (i + 0.5) + j for i, j in zip((ix, iy, iz), jitter)]
                 kind = 2 if (atom_id * 7919) % 13 < 6 else 1
-                diameter = 0.00184 if kind == 1 else 0.00092
-                lines.append("%d %d %.6g 2500 %.9g %.9g %.9g" % (atom_id, kind, diameter, *pos))
-    with open(path, "w") as handle:
-        handle.write("\n".join(lines) + "\n")
+                atoms.append((kind, 0.00184 if kind == 1 else 0.00092, 2500, *pos))
+    write_sphere_data(path, (0.02, 0.02, 0.02), atoms, title="filler and additive beads")
 
 
 def read_global(path):

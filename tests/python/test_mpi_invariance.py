@@ -3,55 +3,36 @@ number of MPI ranks, and after a restart in the middle of the run. The deck move
 particles through a periodic box so that they migrate between ranks many times."""
 import math
 import os
-import subprocess
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-LMP = os.environ.get("GRANLIQ_LMP", "lmp")
-MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+
+from granliq_testing import read_dump as read_dump_any, run_lammps as run_deck, write_sphere_data
 
 
 def run_lammps(deck, nprocs, workdir, **variables):
-    cmd = [MPIEXEC, "--oversubscribe", "-np", str(nprocs), LMP, "-in", os.path.join(HERE, deck),
-           "-log", "log.%s.%d" % (variables.get("out", "run"), nprocs), "-screen", "none",
-           "-nocite"]
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
-    if proc.returncode != 0:
-        raise RuntimeError("LAMMPS failed: %s\n%s\n%s" % (" ".join(cmd), proc.stdout, proc.stderr))
+    run_deck(deck, nprocs, workdir, "log.%s.%d" % (variables.get("out", "run"), nprocs),
+             variables, timeout=600)
 
 
 def write_data_file(path):
     """512 beads on a jittered cubic lattice in a 2 cm periodic box; every other one is the
     small additive (r = 0.46 mm), the rest filler (r = 0.92 mm); glass, 2500 kg/m^3."""
-    lines = ["LAMMPS data file: filler and additive beads", "", "512 atoms", "2 atom types", "",
-             "0 0.02 xlo xhi", "0 0.02 ylo yhi", "0 0.02 zlo zhi", "", "Atoms # sphere", ""]
-    atom_id = 0
+    atoms = []
     for ix in range(8):
         for iy in range(8):
             for iz in range(8):
-                atom_id += 1
+                atom_id = len(atoms) + 1
                 jitter = [0.0002 * math.sin(atom_id * f) for f in (1.1, 2.3, 3.7)]
                 pos = [0.0025 * (i + 0.5) + j for i, j in zip((ix, iy, iz), jitter)]
                 kind = 1 if (ix + iy + iz) % 2 == 0 else 2
-                diameter = 0.00184 if kind == 1 else 0.00092
-                lines.append("%d %d %.6g 2500 %.9g %.9g %.9g" % (atom_id, kind, diameter, *pos))
-    with open(path, "w") as handle:
-        handle.write("\n".join(lines) + "\n")
+                atoms.append((kind, 0.00184 if kind == 1 else 0.00092, 2500, *pos))
+    write_sphere_data(path, (0.02, 0.02, 0.02), atoms, title="filler and additive beads")
 
 
 def read_dump(path):
     """Rows of the last snapshot keyed by atom ID, as the exact text LAMMPS wrote."""
-    with open(path) as handle:
-        lines = handle.read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-    rows = {}
-    for line in lines[start:]:
-        words = line.split()
-        rows[int(words[0])] = words[1:]
-    return rows
+    return read_dump_any(path, as_text=True)
 
 
 class MpiInvariance(unittest.TestCase):

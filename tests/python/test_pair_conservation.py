@@ -5,73 +5,34 @@ middle of the run. The per-atom liquid after a short collision sequence agrees t
 whatever the rank count or newton setting."""
 import math
 import os
-import subprocess
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-LMP = os.environ.get("GRANLIQ_LMP", "lmp")
-MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+
+from granliq_testing import HERE, read_dump, read_thermo, run_lammps as run_deck, write_sphere_data
+
 NSTEPS = int(os.environ.get("GRANLIQ_CONSERVATION_STEPS", "100000"))
 
 
 def write_bed(path, n=10, spacing=0.002):
     """Filler (r = 0.92 mm) and additive (r = 0.46 mm) glass beads on interleaved cubic
     lattices in a triclinic periodic box (for the shear), slightly jittered."""
-    lines = ["LAMMPS data file: sheared bed", "", "%d atoms" % (2 * n ** 3), "2 atom types", "",
-             "0 %.6g xlo xhi" % (n * spacing), "0 %.6g ylo yhi" % (n * spacing),
-             "0 %.6g zlo zhi" % (n * spacing), "0 0 0 xy xz yz", "", "Atoms # sphere", ""]
-    atom_id = 0
+    atoms = []
     for kind, offset, diameter in ((1, 0.25, 0.00184), (2, 0.75, 0.00092)):
         for ix in range(n):
             for iy in range(n):
                 for iz in range(n):
-                    atom_id += 1
+                    atom_id = len(atoms) + 1
                     jitter = [0.00005 * math.sin(atom_id * f) for f in (1.1, 2.3, 3.7)]
                     pos = [spacing * (i + offset) + j for i, j in zip((ix, iy, iz), jitter)]
-                    lines.append("%d %d %g 2500 %.9g %.9g %.9g" % (atom_id, kind, diameter, *pos))
-    with open(path, "w") as handle:
-        handle.write("\n".join(lines) + "\n")
+                    atoms.append((kind, diameter, 2500, *pos))
+    write_sphere_data(path, (n * spacing,) * 3, atoms, tilt=(0, 0, 0), title="sheared bed")
 
 
 def run_lammps(deck, nprocs, workdir, name, **variables):
-    cmd = [MPIEXEC, "--oversubscribe", "-np", str(nprocs), LMP, "-in", os.path.join(HERE, deck),
-           "-log", name + ".log", "-screen", "none", "-nocite", "-var", "dir", HERE]
     variables.setdefault("out", name)
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1200)
-    if proc.returncode != 0:
-        with open(os.path.join(workdir, name + ".log")) as handle:
-            tail = handle.read()[-3000:]
-        raise RuntimeError("LAMMPS failed: %s\n%s\n%s" % (" ".join(cmd), proc.stderr, tail))
-    return read_thermo(os.path.join(workdir, name + ".log"))
-
-
-def read_thermo(logfile):
-    """Thermo rows of all runs in a log: dicts keyed by column name."""
-    rows, columns = [], None
-    with open(logfile) as handle:
-        for line in handle:
-            words = line.split()
-            if words and words[0] == "Step":
-                columns = words
-                continue
-            if columns and len(words) == len(columns):
-                try:
-                    rows.append(dict(zip(columns, (float(w) for w in words))))
-                except ValueError:
-                    columns = None
-            elif columns and words[:1] == ["Loop"]:
-                columns = None
-    return rows
-
-
-def read_dump(path):
-    with open(path) as handle:
-        lines = handle.read().splitlines()
-    start = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1
-    return {int(l.split()[0]): [float(w) for w in l.split()[1:]] for l in lines[start:]}
+    variables["dir"] = HERE
+    return read_thermo(run_deck(deck, nprocs, workdir, name + ".log", variables))
 
 
 class PairConservation(unittest.TestCase):

@@ -2,8 +2,8 @@
 """Instruction profile of the liquid path with valgrind --tool=callgrind (deterministic
 instruction counts, unlike timings on a shared machine).
 
-Runs bench/decks/in.bed on the settled 2000-bead bed (cached by run_benchmarks.py in the
-work directory) for the variants given, counting only inside Verlet::run (the timed loop:
+Runs bench/decks/in.bed on the settled 2000-bead bed (or, with --case drum, in.drum on the
+settled drum; both cached by run_benchmarks.py in the work directory) for the variants given, counting only inside Verlet::run (the timed loop:
 warm-up + timed steps; not the setup, which for the default neck transfer builds
 Young-Laplace tables), and prints per variant: instructions per particle-step, the pair
 style (inclusive and self), the dry contact model, check_contact, the capillary force law,
@@ -79,6 +79,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--variants", default="dry,empty,film,lat151,lat1001")
+    parser.add_argument("--case", default="bed", choices=["bed", "drum"])
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--warm", type=int, default=20)
     parser.add_argument("--workdir", default=os.path.join(os.environ.get("TMPDIR", "/tmp"),
@@ -88,19 +89,20 @@ def main():
     parser.add_argument("--json", default=None)
     args = parser.parse_args()
     os.makedirs(args.workdir, exist_ok=True)
-    cfg = dict(rb.CASES["bed"])
+    cfg = dict(rb.CASES[args.case])
     runner = rb.Runner(os.path.abspath(args.lmp), "mpirun", args.workdir, False)
-    data = rb.settle(runner, "bed", cfg, False)
+    data = rb.settle(runner, args.case, cfg, False)
     env = dict(runner.env)
     rows = []
     for variant in args.variants.split(","):
         spec = rb.variant_spec(variant)
-        out = os.path.join(args.workdir, "callgrind.%s.out" % variant)
-        log = os.path.join(args.workdir, "callgrind.%s.log" % variant)
+        prefix = "" if args.case == "bed" else args.case + "."
+        out = os.path.join(args.workdir, "callgrind.%s%s.out" % (prefix, variant))
+        log = os.path.join(args.workdir, "callgrind.%s%s.log" % (prefix, variant))
         if not (args.reuse and os.path.exists(out)):
             cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=LAMMPS_NS::Verlet::run*",
                    "--callgrind-out-file=" + out, runner.lmp, "-in",
-                   os.path.join(rb.DECKS, "in.bed"), "-log", log, "-screen", "none", "-nocite",
+                   os.path.join(rb.DECKS, cfg["deck"]), "-log", log, "-screen", "none", "-nocite",
                    "-var", "dir", rb.DECKS, "-var", "data", data, "-var", "nwarm", str(args.warm),
                    "-var", "nsteps", str(args.steps)]
             for key, value in spec.items():

@@ -1,0 +1,76 @@
+"""The main job's pieces, shortened: examples/drum/in.drum runs (filling, then rotation of
+the drum with liquid bridges between particles and to the wall), writes its pictures, and
+plot_drum.py draws its history; the pictures and plot are real PNG files and the liquid
+budget (particles + pair bridges + wall bridges) is conserved to 1e-12 relative."""
+import os
+import subprocess
+import tempfile
+import unittest
+
+from granliq_testing import run_lammps
+
+SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR",
+                        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+DRUM = os.path.join(SOURCE, "examples", "drum")
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def read_history(path):
+    columns, rows = None, []
+    with open(path) as handle:
+        for line in handle:
+            if line.startswith("# TimeStep"):
+                columns = line[2:].split()
+            elif line.strip() and not line.startswith("#"):
+                rows.append(dict(zip(columns, map(float, line.split()))))
+    return rows
+
+
+class DrumExample(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = cls.tmp.name
+        run_lammps(os.path.join(DRUM, "in.drum"), 2, cls.dir, "log.drum",
+                   {"tfill": 0.01, "trot": 0.004, "nimg": 2500})
+        subprocess.run(["/usr/bin/python3", os.path.join(DRUM, "plot_drum.py"),
+                        "drum.history.txt", "drum.history.png"], cwd=cls.dir, check=True,
+                       timeout=300)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def assert_png(self, name):
+        path = os.path.join(self.dir, name)
+        self.assertTrue(os.path.exists(path), name)
+        with open(path, "rb") as handle:
+            data = handle.read()
+        self.assertEqual(data[:8], PNG_SIGNATURE, name)
+        self.assertGreater(len(data), 5000, name)
+
+    def test_pictures_and_plot_are_png(self):
+        pictures = sorted(f for f in os.listdir(self.dir) if f.endswith(".png"))
+        types = [f for f in pictures if f.startswith("drum.type.")]
+        liquid = [f for f in pictures if f.startswith("drum.liquid.")]
+        self.assertGreaterEqual(len(types), 2)
+        self.assertEqual(len(types), len(liquid))
+        for name in types + liquid + ["drum.history.png"]:
+            self.assert_png(name)
+
+    def test_liquid_budget_is_conserved(self):
+        rows = read_history(os.path.join(self.dir, "drum.history.txt"))
+        self.assertGreater(len(rows), 5)
+        initial = rows[0]["v_liqsum"]
+        # 1000 filler beads with 5 wt.% water: 0.125 V_p each
+        self.assertAlmostEqual(initial / (1000 * 0.125 * 4.0 / 3.0 * 3.141592653589793 *
+                                          0.00092 ** 3), 1.0, places=9)
+        for row in rows:
+            self.assertLess(abs(row["v_liqsum"] - initial) / initial, 1e-12)
+        # bridges between particles and to the wall formed during the short run
+        self.assertGreater(max(row["c_bridges[1]"] for row in rows), 0)
+        self.assertGreater(max(row["f_wall[1]"] for row in rows), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()

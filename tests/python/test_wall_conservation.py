@@ -3,47 +3,18 @@ beads (pair style granular/liquid between them, the drum keeping a share of ever
 wall bridge), particles + pair bridges + wall bridges and reservoir stay constant to 1e-12
 relative over 10^5 steps, on 1 and 2 MPI ranks and across a restart in the middle."""
 import os
-import subprocess
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-LMP = os.environ.get("GRANLIQ_LMP", "lmp")
-MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+from granliq_testing import HERE, read_thermo, run_lammps as run_deck
+
 NSTEPS = int(os.environ.get("GRANLIQ_CONSERVATION_STEPS", "100000"))
 
 
 def run_lammps(deck, nprocs, workdir, name, **variables):
-    cmd = [MPIEXEC, "--oversubscribe", "-np", str(nprocs), LMP, "-in", os.path.join(HERE, deck),
-           "-log", name + ".log", "-screen", "none", "-nocite", "-var", "dir", HERE]
     variables.setdefault("out", name)
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
-    if proc.returncode != 0:
-        with open(os.path.join(workdir, name + ".log")) as handle:
-            tail = handle.read()[-3000:]
-        raise RuntimeError("LAMMPS failed: %s\n%s\n%s" % (" ".join(cmd), proc.stderr, tail))
-    return read_thermo(os.path.join(workdir, name + ".log"))
-
-
-def read_thermo(logfile):
-    """Thermo rows of all runs in a log: dicts keyed by column name."""
-    rows, columns = [], None
-    with open(logfile) as handle:
-        for line in handle:
-            words = line.split()
-            if words and words[0] == "Step":
-                columns = words
-                continue
-            if columns and len(words) == len(columns):
-                try:
-                    rows.append(dict(zip(columns, (float(w) for w in words))))
-                except ValueError:
-                    columns = None
-            elif columns and words[:1] == ["Loop"]:
-                columns = None
-    return rows
+    variables["dir"] = HERE
+    return read_thermo(run_deck(deck, nprocs, workdir, name + ".log", variables))
 
 
 class WallConservation(unittest.TestCase):

@@ -100,6 +100,10 @@ void WallLiquidBridges::parse(LAMMPS *lmp, const std::string &who, int narg, cha
 
   auto wall_keywords = [&](int i) -> int {
     const std::string kw = arg[i];
+    if (kw == "transfer" || kw == "drop" || kw == "max_volume")
+      error->all(FLERR, i, "{} liquid: keyword {} does not apply to walls (a ruptured wall "
+                 "bridge returns to the particle, see wall_liquid; drops follow the particle's "
+                 "pair_coeff)", who, kw);
     if (kw == "wall_cap_angle") {
       if (i + 2 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_cap_angle", error);
       const double degrees = utils::numeric(FLERR, arg[i + 1], false, lmp);

@@ -124,6 +124,12 @@ int LAMMPS_NS::parse_liquid_settings(LAMMPS *lmp, const std::string &who, int na
   while (iarg < narg) {
     const std::string kw = arg[iarg];
     const std::string what = who + " liquid " + kw;
+    // the caller's own keywords first: it may also refuse one that does not apply to it
+    const int taken = extra ? extra(iarg) : -1;
+    if (taken >= 0) {
+      iarg = taken;
+      continue;
+    }
     if (kw == "contact_angle") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, what, error);
       nangles = (iarg + 2 < narg && utils::is_double(arg[iarg + 2])) ? 2 : 1;
@@ -183,9 +189,7 @@ int LAMMPS_NS::parse_liquid_settings(LAMMPS *lmp, const std::string &who, int na
       iarg += 2;
       continue;
     }
-    const int next = extra ? extra(iarg) : -1;
-    if (next < 0) error->all(FLERR, iarg, "{}: unknown keyword {}", who + " liquid", kw);
-    iarg = next;
+    error->all(FLERR, iarg, "{}: unknown keyword {}", who + " liquid", kw);
   }
 
   if (bp.wet) {

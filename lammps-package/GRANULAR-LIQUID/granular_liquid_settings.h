@@ -52,9 +52,9 @@ struct LiquidBridgeSettings {
   bool same_law(const LiquidBridgeSettings &other) const;
 };
 
-// Parses "liquid <law> keyword value ..." starting at arg[iarg] == "liquid". Keywords the
-// caller adds are handed to extra(iarg), which returns the index after them or -1 if it
-// does not know the keyword. who names the command in error messages. nangles = number of
+// Parses "liquid <law> keyword value ..." starting at arg[iarg] == "liquid". Every keyword is
+// first handed to extra(iarg), which returns the index after it if it took (or refused) the
+// keyword, or -1 to leave it to the common parser. who names the command in error messages. nangles = number of
 // contact angles given (1 or 2). Returns narg.
 int parse_liquid_settings(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg,
                           LiquidBridgeSettings &settings, int &nangles,

@@ -261,6 +261,10 @@ TEST_F(WallLiquidTest, BadInputGivesClearErrors)
                command(wall + "liquid young/laplace surface_tension 0.07 contact_angle 40"););
   TEST_FAILURE(".*wall_cap_angle must be in \\[0, 90\\] degrees, got 100.*",
                command(wall + law + " wall_cap_angle 100"););
+  TEST_FAILURE(".*liquid: keyword transfer does not apply to walls.*",
+               command(wall + law + " transfer half"););
+  TEST_FAILURE(".*liquid: keyword max_volume does not apply to walls.*",
+               command(wall + law + " max_volume 1e-9"););
   TEST_FAILURE(".*wall_liquid keep: share must be in \\[0, 1\\), got 1.5.*",
                command(wall + law + " wall_liquid keep 1.5"););
   TEST_FAILURE(".*wall_liquid: unknown value some: expected none or keep.*",

@@ -24,7 +24,7 @@ def main():
         out = os.path.join(work, "smoke")
         cmd = [sys.executable, HARNESS, "--quick", "--reps", "1", "--steps", "100",
                "--cases", "bed,bed8k", "--variants", "dry,film", "--lmp", args.lmp,
-               "--mpirun", args.mpirun,
+               "--mpirun", args.mpirun, "--no-snapshot",
                "--workdir", work, "--out", out]
         print(" ".join(cmd), flush=True)
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=170)

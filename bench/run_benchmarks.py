@@ -313,7 +313,7 @@ def main(argv=None):
     parser.add_argument("--lmp", default=os.path.join(REPO, "build", "lmp"))
     parser.add_argument("--mpirun", default=shutil.which("mpirun") or "mpirun")
     parser.add_argument("--quick", action="store_true", help="1-2 minute smoke run, tiny sizes")
-    parser.add_argument("--reps", type=int, default=None, help="repetitions (default 3, quick 2)")
+    parser.add_argument("--reps", type=int, default=None, help="repetitions (default 3, quick 1)")
     parser.add_argument("--cases", default=None, help="comma list of bed,drum,bed8k")
     parser.add_argument("--variants", default=None,
                         help="comma list overriding the variants of every case")
@@ -334,7 +334,7 @@ def main(argv=None):
     if args.from_json:
         return rerender(args)
 
-    reps = args.reps or (2 if args.quick else 3)
+    reps = args.reps or (1 if args.quick else 3)
     case_names = args.cases.split(",") if args.cases else list(CASES)
     os.makedirs(args.workdir, exist_ok=True)
     out = args.out or os.path.join(args.workdir, "quick" if args.quick else "benchmarks")
@@ -431,17 +431,6 @@ def build_results(cases, jobs, samples, reps, args, lmp, elapsed):
     def times(case, variant, nprocs):
         runs = samples.get((case, variant, nprocs))
         return [r["loop_time"] for r in runs] if runs else None
-
-    # memory per extra particle: the slope between the 2000- and the 8192-bead bed (LAMMPS'
-    # per-rank figure has a fixed floor of several MB that dominates small systems)
-    by_key = {(c["case"], c["variant"], c["nprocs"]): c for c in configs}
-    for c in configs:
-        small, big = by_key.get(("bed", c["variant"], 1)), by_key.get(("bed8k", c["variant"], 1))
-        if small and big and "bytes_per_particle" in small and "bytes_per_particle" in big \
-                and big["atoms"] != small["atoms"]:
-            c["marginal_bytes_per_particle"] = (
-                big["bytes_per_particle"] * big["atoms"] - small["bytes_per_particle"] *
-                small["atoms"]) / (big["atoms"] - small["atoms"])
 
     ratios = []
     for label, case, num, den, limit, kind in TARGETS:
@@ -549,8 +538,8 @@ def markdown(results):
             op, r["target"], "yes" if r["met"] else "**no**"))
     lines += ["", "events = bridges formed + ruptured during the timed steps; memory = LAMMPS' "
               "'Per MPI rank memory allocation' (avg) x ranks / atoms (LAMMPS allocates per-atom "
-              "arrays in chunks, so small systems show the chunk, not the atoms; the JSON "
-              "also has the slope between the 2000- and 8192-bead beds). Load: 1-minute load "
+              "arrays in chunks of 16384 atoms + ghosts, so a small system shows the chunk: the "
+              "liquid adds 8 N' bytes per atom slot). Load: 1-minute load "
               "average of the "
               "machine during the runs: %s." % load_range(results), ""]
     return "\n".join(lines)

@@ -3,9 +3,9 @@
 instruction counts, unlike timings on a shared machine).
 
 Runs bench/decks/in.bed on the settled 2000-bead bed (or, with --case drum, in.drum on the
-settled drum; both cached by run_benchmarks.py in the work directory) for the variants given, counting only inside Verlet::run (the timed loop:
-warm-up + timed steps; not the setup, which for the default neck transfer builds
-Young-Laplace tables), and prints per variant: instructions per particle-step, the pair
+settled drum; both cached by run_benchmarks.py in the work directory) for the variants
+given, counting only inside Verlet::run (the timed loop: warm-up + timed steps; not the
+setup, which for the default neck transfer builds Young-Laplace tables), and prints per variant: instructions per particle-step, the pair
 style (inclusive and self), the dry contact model, check_contact, the capillary force law,
 process_events/gather/MPI_Allgather, neighbors per atom and call counts.
 

@@ -92,6 +92,7 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
   // LAMMPS' pair granular never initializes its global cutoff: after read_restart without
   // a new pair_style it would be 0 and no pair would ever be found
   cutoff_global = -1.0;
+  newton_pair_now = 1;
 
   restartinfo = 1;
   comm_reverse = 1;
@@ -195,6 +196,7 @@ void PairGranularLiquid::init_style()
 {
   auto *avec = AtomVecSphereLiquid::require(lmp, "Pair style granular/liquid");
   npoints = avec->get_npoints();
+  newton_pair_now = force->newton_pair;
   if (!lattice || lattice->size() != npoints)
     lattice = std::make_unique<GL::FibonacciLattice>(npoints);
   if (comm->ghost_velocity == 0)
@@ -501,17 +503,6 @@ void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double 
                    i, j, vbottom, vtop, tables[index]->build_seconds());
 }
 
-/* ----------------------------------------------------------------------
-   one copy of each pair decides on events: with newton off a pair of an owned
-   and a ghost atom is held by two ranks, and the one owning the lower ID decides
-------------------------------------------------------------------------- */
-
-bool PairGranularLiquid::is_master_copy(int i, int j) const
-{
-  if (force->newton_pair || j < atom->nlocal) return true;
-  return atom->tag[i] < atom->tag[j];
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairGranularLiquid::compute(int eflag, int vflag)
@@ -748,6 +739,10 @@ void PairGranularLiquid::gather(std::vector<double> &local, std::vector<double> 
 {
   const int nprocs = comm->nprocs;
   int nmine = static_cast<int>(local.size());
+  if (nprocs == 1) {
+    all = local;
+    return;
+  }
   recvcounts.resize(nprocs);
   displs.resize(nprocs);
   MPI_Allgather(&nmine, 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);

@@ -18,6 +18,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 
 #include "granular_liquid_settings.h"
 #include "liquid_holder.h"
+#include "atom.h"
 #include "pair_granular.h"
 
 #include <memory>
@@ -109,7 +110,13 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   void gather(std::vector<double> &local, std::vector<double> &all);
   void process_events();
   void set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
-  bool is_master_copy(int i, int j) const;
+  // one copy of each pair decides on events: with newton off a pair of an owned and a ghost
+  // atom is held by two ranks, and the one owning the lower ID decides
+  bool is_master_copy(int i, int j) const
+  {
+    return newton_pair_now || j < atom->nlocal || atom->tag[i] < atom->tag[j];
+  }
+  int newton_pair_now;
 };
 
 }    // namespace LAMMPS_NS

@@ -44,7 +44,7 @@ def parse_args(argv=None):
                    help="small bed (300 + 300), 0.06 s dry fill, 300 steps per case, N' = 1 and 75")
     p.add_argument("--out", default=os.path.join(HERE, "out"), help="output folder")
     p.add_argument("--npoints", default="1,75,151,301", help="N' of the N' sweep")
-    p.add_argument("--angles", default="60,30,90",
+    p.add_argument("--angles", default="60,30,45",
                    help="additive contact angles [deg]; the first is used in the N' sweep")
     p.add_argument("--angle-npoints", type=int, default=151, help="N' of the angle sweep")
     p.add_argument("--trot", type=float, default=0.1, help="rotation time per case [s]")
@@ -56,6 +56,12 @@ def parse_args(argv=None):
                    help="dry drum wall (as examples/drum) or wall/gran/region/liquid")
     p.add_argument("--jobs", type=int, default=2, help="cases run at the same time")
     p.add_argument("--refill", action="store_true", help="fill again even if drum.data exists")
+    p.add_argument("--reuse", action="store_true",
+                   help="do not rerun cases whose case.<name>.csv already reaches --trot "
+                        "(same fill); only plot them")
+    p.add_argument("--rupture", default="exact",
+                   help="rupture rule of the pair style (exact needs theta_j below ~70 deg: "
+                        "the Young-Laplace tables fail at 75 and 90 deg; use mikami there)")
     p.add_argument("--case", help=argparse.SUPPRESS)   # internal: run one case NAME:N':ANGLE
     args = p.parse_args(argv)
     if args.quick:
@@ -129,7 +135,8 @@ def run_case(args, spec):
     name, npoints, angle = spec.split(":")
     data = os.path.join(args.out, "drum.data")
     lmp = new_lammps(os.path.join(args.out, "log.%s" % name),
-                     {"npoints": npoints, "theta_j": angle, "data": data, "wall": args.wall})
+                     {"npoints": npoints, "theta_j": angle, "data": data, "wall": args.wall,
+                      "rupture": args.rupture})
     lmp.file(os.path.join(HERE, "in.drum_case"))
     nsteps = int(round(args.trot / DT))
     rows = []
@@ -236,7 +243,17 @@ def main():
     fill(args)
     cases = case_list(args)
     forwarded = [a for a in sys.argv[1:]]
-    procs, pending = [], list(cases)
+    pending = list(cases)
+    if args.reuse:
+        def done(name):
+            path = os.path.join(args.out, "case.%s.csv" % name)
+            if not os.path.exists(path) or os.path.getmtime(path) < os.path.getmtime(
+                    os.path.join(args.out, "drum.data")):
+                return False
+            return abs(read_case(path)["time"][-1] - args.trot) < 0.5 * DT
+        pending = [c for c in cases if not done(c[0])]
+        print("reuse: %d of %d cases already done" % (len(cases) - len(pending), len(cases)))
+    procs = []
     failed = []
     while pending or procs:
         while pending and len(procs) < max(1, args.jobs):

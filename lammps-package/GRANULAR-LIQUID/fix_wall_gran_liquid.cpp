@@ -23,6 +23,7 @@
 #include "fix_wall_gran_liquid.h"
 
 #include "atom.h"
+#include "atom_vec_sphere_liquid.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -31,6 +32,7 @@
 #include "granular_model.h"
 #include "gran_sub_mod.h"
 #include "liquid_bridge_laws.h"
+#include "liquid_bridge_table.h"
 #include "liquid_bridge_volume.h"
 #include "math_const.h"
 #include "math_extra.h"
@@ -43,12 +45,14 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
 using MathConst::DEG2RAD;
 using MathConst::MY_PI;
+using MathConst::RAD2DEG;
 
 namespace GL = GranularLiquid;
 
@@ -58,6 +62,13 @@ static constexpr int EVENT_SIZE = 7;
 static constexpr int REPLY_SIZE = 3;    // tag, slot, volume given by the particle
 static constexpr double RUPTURE = 0.0;  // ruptures are processed before formations
 static constexpr double FORMATION = 1.0;
+// exact sphere-plane tables: volumes up to 0.05 R^3 (the solver's checked range), four decades
+static constexpr double WALL_TABLE_MAX_REDUCED_VOLUME = 0.05;
+static constexpr double WALL_TABLE_RANGE = 1.0e-4;
+static constexpr double TABLE_HEADROOM = 2.0;
+static constexpr double WALL_RADIUS_TOLERANCE = 1.0e-9;
+// as in pair granular/liquid: a lattice cap may hold 4x its share of a uniform load
+static constexpr double WALL_LATTICE_HEADROOM = 4.0;
 
 enum { XPLANE = 0, YPLANE = 1, ZPLANE = 2 };    // as fix wall/gran
 
@@ -140,12 +151,6 @@ void WallLiquidBridges::parse(LAMMPS *lmp, const std::string &who, int narg, cha
   cos_wall_cap = cos(wall_cap_angle);
 
   if (!settings.wet) return;
-  if (settings.force_law == LiquidBridgeSettings::FORCE_YOUNG_LAPLACE)
-    error->all(FLERR, iarg + 1, "{} liquid: force law young/laplace is not yet supported for "
-               "walls: use mikami, willett or willett/numeric", who);
-  if (settings.rupture_law == LiquidBridgeSettings::RUPTURE_EXACT)
-    error->all(FLERR, "{} liquid: rupture exact is not yet supported for walls: use mikami, lian "
-               "or willett", who);
   if (nangles != 1)
     error->all(FLERR, "{} liquid: give one contact_angle, the wall's; the particle's comes from "
                "pair_coeff of pair style granular/liquid", who);
@@ -165,12 +170,27 @@ void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model
   if (dry_model_beyond_contact)
     lmp->error->all(FLERR, Error::NOLASTLINE, "Fix {} needs a dry normal model that acts only in "
                     "contact (e.g. hertz/material)", who);
+  if (settings.wet && settings.uses_tables()) build_tables(lmp, who);
 }
+
+/* ---------------------------------------------------------------------- */
+
+WallLiquidBridges::WallLiquidBridges() = default;
+WallLiquidBridges::~WallLiquidBridges() = default;
 
 /* ---------------------------------------------------------------------- */
 
 double WallLiquidBridges::force(double gap, double volume, double radius, int type) const
 {
+  if (settings.force_law == LiquidBridgeSettings::FORCE_YOUNG_LAPLACE &&
+      type < (int) tables.size() && tables[type]) {
+    double value;
+    const GL::TableStatus status = tables[type]->force(volume, std::max(gap, 0.0), value);
+    if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
+      return value;
+    if (status == GL::TableStatus::RUPTURED) return 0.0;
+  }
+  // closed-form laws, also for bridges above the exact table (documented fallback)
   return GL::capillary_force_wall(settings.law_options(), gap, volume, radius,
                                   pair->particle_contact_angle(type), settings.theta_i,
                                   settings.surface_tension);
@@ -180,8 +200,83 @@ double WallLiquidBridges::force(double gap, double volume, double radius, int ty
 
 double WallLiquidBridges::rupture_distance(double volume, double radius, int type) const
 {
+  if (settings.rupture_law == LiquidBridgeSettings::RUPTURE_EXACT &&
+      type < (int) tables.size() && tables[type]) {
+    double value;
+    const GL::TableStatus status = tables[type]->rupture_distance(volume, value);
+    if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
+      return value;
+  }
   return GL::rupture_distance_wall(settings.law_options().rupture_law, volume, radius,
                                    pair->particle_contact_angle(type), settings.theta_i);
+}
+
+/* ----------------------------------------------------------------------
+   exact sphere-plane bridges of every particle type, tabulated up to the largest bridge
+   a particle can form with the wall (its cap share of the largest liquid load, plus what a
+   keeping wall adds), at most 0.05 R^3, the solver's checked range
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::build_tables(LAMMPS *lmp, const std::string &who)
+{
+  Atom *atom = lmp->atom;
+  const int ntypes = atom->ntypes;
+  auto *avec = AtomVecSphereLiquid::require(lmp, "Fix " + who);
+  const int npoints = avec->get_npoints();
+  std::vector<double> rmin(ntypes + 1, 1.0e300), rmax(ntypes + 1, 0.0), rmin_all(ntypes + 1),
+      rmax_all(ntypes + 1);
+  double load = 0.0, load_all = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int t = atom->type[i];
+    rmin[t] = std::min(rmin[t], atom->radius[i]);
+    rmax[t] = std::max(rmax[t], atom->radius[i]);
+    double sum = 0.0;
+    for (int k = 0; k < npoints; ++k) sum += avec->get_liquid()[i][k];
+    load = std::max(load, sum);
+  }
+  MPI_Allreduce(&rmin[1], &rmin_all[1], ntypes, MPI_DOUBLE, MPI_MIN, lmp->world);
+  MPI_Allreduce(&rmax[1], &rmax_all[1], ntypes, MPI_DOUBLE, MPI_MAX, lmp->world);
+  MPI_Allreduce(&load, &load_all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+
+  tables.resize(ntypes + 1);
+  table_keys.resize(ntypes + 1);
+  const double cap_share = 0.5 * (1.0 - cos_wall_cap);
+  for (int t = 1; t <= ntypes; ++t) {
+    if (!(rmax_all[t] > 0.0)) continue;
+    if (rmin_all[t] < (1.0 - WALL_RADIUS_TOLERANCE) * rmax_all[t])
+      lmp->error->all(FLERR, Error::NOLASTLINE, "Fix {}: the exact Young-Laplace tables need one "
+                      "radius per atom type, but type {} has radii from {} to {}", who, t,
+                      rmin_all[t], rmax_all[t]);
+    const double radius = rmax_all[t];
+    const double share = pair->uses_lattice(t) ? std::min(1.0, WALL_LATTICE_HEADROOM * cap_share)
+                                               : cap_share;
+    const double vmax = share * load_all / (1.0 - wall_share);
+    // headroom: the largest bridge must lie inside the table, not on its last node
+    const double vtop =
+        std::min(TABLE_HEADROOM * vmax, WALL_TABLE_MAX_REDUCED_VOLUME * radius * radius * radius);
+    const double vbottom = vtop * WALL_TABLE_RANGE;
+    const double theta_p = pair->particle_contact_angle(t);
+    const std::vector<double> key = {radius, theta_p, settings.theta_i, settings.surface_tension,
+                                     vtop};
+    if (tables[t] && table_keys[t] == key) continue;
+    tables[t].reset();
+    if (!(vtop > 0.0)) continue;
+    try {
+      tables[t] = std::make_unique<GL::BridgeTable>(
+          GL::YoungLaplaceBridge::sphere_plane(radius, theta_p, settings.theta_i), vbottom, vtop,
+          settings.surface_tension);
+    } catch (std::exception &e) {
+      lmp->error->all(FLERR, Error::NOLASTLINE, "Fix {}: cannot build the exact sphere-plane "
+                      "table of type {} (radius {}, contact angles {} / {} deg, volumes {} to "
+                      "{}): {}; use a closed-form law and rupture", who, t, radius,
+                      theta_p * RAD2DEG, settings.theta_i * RAD2DEG, vbottom, vtop, e.what());
+    }
+    table_keys[t] = key;
+    if (lmp->comm->me == 0)
+      utils::logmesg(lmp, "  {}: sphere-plane Young-Laplace table for type {}: volumes {:.4g} to "
+                     "{:.4g}, built in {:.2f} s\n", who, t, vbottom, vtop,
+                     tables[t]->build_seconds());
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -22,8 +22,13 @@ FixStyle(wall/gran/liquid,FixWallGranLiquid);
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace GranularLiquid {
+class BridgeTable;
+}
 
 namespace LAMMPS_NS {
 
@@ -42,7 +47,10 @@ class WallLiquidBridges {
   // index of the "liquid" keyword in arg: the wall/gran arguments end before it
   static int liquid_start(LAMMPS *lmp, const char *who, int narg, char **arg);
 
+  WallLiquidBridges();
+  ~WallLiquidBridges();
   void parse(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg);
+  // checks, and the exact sphere-plane tables (young/laplace, rupture exact) per particle type
   void init(LAMMPS *lmp, const std::string &who, bool dry_model_beyond_contact);
 
   bool wet() const { return settings.wet != 0; }
@@ -73,6 +81,10 @@ class WallLiquidBridges {
   PairGranularLiquid *pair;
 
  private:
+  // exact sphere-plane tables per particle type and their inputs
+  std::vector<std::unique_ptr<GranularLiquid::BridgeTable>> tables;
+  std::vector<std::vector<double>> table_keys;
+  void build_tables(LAMMPS *lmp, const std::string &who);
   std::vector<double> events_local, events_all, replies_local, replies_all;
   std::vector<int> recvcounts, displs;
   void gather(LAMMPS *lmp, std::vector<double> &local, std::vector<double> &all);

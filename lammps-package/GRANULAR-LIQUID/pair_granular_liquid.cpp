@@ -75,6 +75,7 @@ enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NOUTSIDE, NEXTRA };
 // range); beyond, the closed-form laws take over and the bridge is counted in output 6
 static constexpr double TABLE_MAX_REDUCED_VOLUME = 0.05;
 static constexpr double TABLE_VOLUME_DECADES = 4.0;
+static constexpr double TABLE_HEADROOM = 2.0;
 static constexpr double RADIUS_TOLERANCE = 1.0e-9;
 static constexpr double BIG_RADIUS = 1.0e300;
 // how much more liquid than its share of a uniform load a lattice cap is assumed to hold
@@ -474,7 +475,8 @@ void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double 
 {
   const BridgeParams &bp = params[i][j];
   const double rbig = std::max(ri, rj);
-  const double vtop = std::min(vmax, TABLE_MAX_REDUCED_VOLUME * rbig * rbig * rbig);
+  // headroom: the largest bridge must lie inside the table, not on its last node
+  const double vtop = std::min(TABLE_HEADROOM * vmax, TABLE_MAX_REDUCED_VOLUME * rbig * rbig * rbig);
   const double vbottom = vtop * std::pow(10.0, -TABLE_VOLUME_DECADES);
   const std::vector<double> key = {ri, rj, bp.theta_i, bp.theta_j, bp.surface_tension, vtop};
   const size_t index = static_cast<size_t>(i) * (atom->ntypes + 1) + j;
@@ -584,8 +586,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
                                n_lo_hi[1], n_lo_hi[2], radius[lo], radius[hi], (double) type[lo],
                                (double) type[hi]});
         } else if (!overlap && vbridge > 0.0) {
-          const double s_rupture =
-              rupture_distance(bp, type[i], type[j], vbridge, radius[i], radius[j]);
+          const double s_rupture = liq[SLOT_RUPTURE];
           const double s_cutoff = sqrt(cutsq[type[i]][type[j]]) - radsum;
           if (gap >= s_rupture || gap >= s_cutoff) {
             double v_lo, v_hi;
@@ -702,9 +703,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       if (bridged) {
         const BridgeParams &bp = params[itype][jtype];
         const double gap = contact ? 0.0 : 1.0 / rinv - radius[i] - radius[j];
-        bool outside = false;
-        const double fcap =
-            capillary_force(bp, itype, jtype, gap, vbridge, radius[i], radius[j], outside);
+        bool outside = liq[SLOT_OUTSIDE] > 0.0;
+        const double fcap = contact
+            ? liq[SLOT_FORCE_CONTACT]
+            : capillary_force(bp, itype, jtype, gap, vbridge, radius[i], radius[j], outside);
         // attractive, along the line of centres: on i towards j
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
         if (is_master_copy(i, j)) {
@@ -854,8 +856,19 @@ void PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_
         for (int k = 0; k < size_history; ++k) history[k] = 0.0;
         fix_history->firstflag[i][jj] = 0;
       } else {
-        history[granular_history] = c_lo;
-        history[granular_history + 1] = c_hi;
+        double *liq = history + granular_history;
+        liq[SLOT_LO] = c_lo;
+        liq[SLOT_HI] = c_hi;
+        const double vbridge = c_lo + c_hi;
+        if (vbridge > 0.0) {
+          const int itype = atom->type[i], jtype = atom->type[j];
+          const double ri = atom->radius[i], rj = atom->radius[j];
+          const BridgeParams &bp = params[itype][jtype];
+          bool outside = false;
+          liq[SLOT_FORCE_CONTACT] = capillary_force(bp, itype, jtype, 0.0, vbridge, ri, rj, outside);
+          liq[SLOT_RUPTURE] = rupture_distance(bp, itype, jtype, vbridge, ri, rj);
+          liq[SLOT_OUTSIDE] = outside ? 1.0 : 0.0;
+        }
       }
     }
   }

@@ -68,7 +68,10 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   int lattice_points() const { return npoints; }
 
  protected:
-  static constexpr int LIQUID_SLOTS = 2;    // bridge liquid given by the lower / higher tag
+  // history values of a bridge after those of the dry model: the liquid given by the lower and
+  // the higher atom ID, and, fixed for the bridge's life since its volume is, the capillary
+  // force in contact, the rupture distance, and 1 if the exact table did not cover it
+  enum { SLOT_LO, SLOT_HI, SLOT_FORCE_CONTACT, SLOT_RUPTURE, SLOT_OUTSIDE, LIQUID_SLOTS };
 
   BridgeParams **params;
   int *wetting;                 // per type: film or lattice

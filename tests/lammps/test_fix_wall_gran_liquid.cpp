@@ -5,6 +5,7 @@
 #include "fix.h"
 #include "lammps.h"
 #include "liquid_bridge_laws.h"
+#include "liquid_young_laplace.h"
 #include "modify.h"
 #include "update.h"
 
@@ -105,6 +106,40 @@ class WallLiquidTest : public LAMMPSTest {
 const GL::BridgeLawOptions MIKAMI;    // defaults: Mikami (log10 reading), Mikami rupture
 
 }    // namespace
+
+TEST_F(WallLiquidTest, ExactSpherePlaneBridge)
+{
+  // young/laplace and rupture exact: the table of the exact sphere-plane bridge, compared with
+  // the direct solver (force within 1 %, rupture distance within 1e-3)
+  make_bead(5.0e-6);
+  add_wall("wall/gran/liquid granular " + DRY +
+           " zplane 0.0 NULL liquid young/laplace surface_tension 0.0728 contact_angle 40");
+  move_bead(-SPEED);
+  run(1000);
+  ASSERT_EQ(wall(NBRIDGES), 1.0);
+  const double vbridge = wall(VBRIDGES);
+  BEGIN_HIDE_OUTPUT();
+  command("unfix move");
+  END_HIDE_OUTPUT();
+  move_bead(SPEED);
+  const auto exact = GL::YoungLaplaceBridge::sphere_plane(RADIUS, THETA_PARTICLE, THETA_WALL);
+  const double s_rupture = exact.rupture_distance(vbridge);
+  ASSERT_GT(s_rupture, 1.0e-5);
+  int samples = 0;
+  double previous_gap = 0.0;
+  while (wall(NBRIDGES) > 0.0) {
+    const double remaining = s_rupture - (z() - RADIUS);
+    run(remaining > 400 * SPEED * DT ? 300 : 1);
+    if (wall(NBRIDGES) == 0.0) break;
+    previous_gap = z() - RADIUS;
+    if (previous_gap <= 0.0 || samples > 20) continue;
+    const double expected = exact.force(vbridge, previous_gap, GAMMA);
+    EXPECT_NEAR(-fz(), expected, 0.01 * expected) << "gap " << previous_gap;
+    samples++;
+  }
+  EXPECT_GT(samples, 5);
+  EXPECT_NEAR(previous_gap, s_rupture, 1e-3 * s_rupture + 2 * SPEED * DT);
+}
 
 TEST_F(WallLiquidTest, PullOffFromFlatWallFollowsTheSpherePlaneLaw)
 {
@@ -257,8 +292,6 @@ TEST_F(WallLiquidTest, BadInputGivesClearErrors)
   const std::string wall = "fix wall all wall/gran/liquid granular " + DRY + " zplane 0.0 NULL ";
   const std::string law = "liquid mikami surface_tension 0.0728 contact_angle 40";
   TEST_FAILURE(".*Fix wall/gran/liquid needs the liquid sub-model.*", command(wall););
-  TEST_FAILURE(".*young/laplace is not yet supported for walls.*",
-               command(wall + "liquid young/laplace surface_tension 0.07 contact_angle 40"););
   TEST_FAILURE(".*wall_cap_angle must be in \\[0, 90\\] degrees, got 100.*",
                command(wall + law + " wall_cap_angle 100"););
   TEST_FAILURE(".*liquid: keyword transfer does not apply to walls.*",

@@ -563,15 +563,17 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         int j = jlist[jj];
         if (special_lj[sbmask(j)] == 0.0) continue;
         j &= NEIGHMASK;
+        // most pairs are apart and were apart in the last step (touch 0: no bridge either)
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double radsum = radius[i] + radius[j];
+        const bool overlap = rsq < radsum * radsum;
+        if (!overlap && touch[jj] == 0) continue;
         if (!is_master_copy(i, j)) continue;
         const BridgeParams &bp = params[type[i]][type[j]];
         if (!bp.wet) continue;
         const double *liq = &allhistory[size_history * jj + granular_history];
         const double vbridge = liq[0] + liq[1];
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        const double radsum = radius[i] + radius[j];
-        const bool overlap = rsq < radsum * radsum;
         if (!overlap && vbridge <= 0.0) continue;
         const double r = sqrt(rsq);
         const double gap = r - radsum;

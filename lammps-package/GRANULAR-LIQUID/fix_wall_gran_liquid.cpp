@@ -173,6 +173,25 @@ void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model
   if (settings.wet && settings.uses_tables()) build_tables(lmp, who);
 }
 
+/* ----------------------------------------------------------------------
+   rigid-body masses of the owned atoms, as the granular wall fixes use them
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::update_rigid_masses(LAMMPS *lmp, Fix *fix_rigid, double *&mass_rigid,
+                                            int &nmax, const char *name)
+{
+  int tmp;
+  auto *body = (int *) fix_rigid->extract("body", tmp);
+  auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+  if (lmp->atom->nmax > nmax) {
+    lmp->memory->destroy(mass_rigid);
+    nmax = lmp->atom->nmax;
+    lmp->memory->create(mass_rigid, nmax, name);
+  }
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
+}
+
 /* ---------------------------------------------------------------------- */
 
 WallLiquidBridges::WallLiquidBridges() = default;
@@ -293,27 +312,6 @@ void WallLiquidBridges::add_rupture(double tag, int key, double volume, const do
   events_local.insert(events_local.end(), {RUPTURE, tag, (double) key, volume, n[0], n[1], n[2]});
 }
 
-/* ---------------------------------------------------------------------- */
-
-void WallLiquidBridges::gather(LAMMPS *lmp, std::vector<double> &local, std::vector<double> &all)
-{
-  MPI_Comm world = lmp->world;
-  const int nprocs = lmp->comm->nprocs;
-  int nmine = static_cast<int>(local.size());
-  recvcounts.resize(nprocs);
-  displs.resize(nprocs);
-  MPI_Allgather(&nmine, 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < nprocs; ++p) {
-    displs[p] = total;
-    total += recvcounts[p];
-  }
-  all.resize(total);
-  if (total > 0)
-    MPI_Allgatherv(local.data(), nmine, MPI_DOUBLE, all.data(), recvcounts.data(), displs.data(),
-                   MPI_DOUBLE, world);
-}
-
 /* ----------------------------------------------------------------------
    ruptures first (the particle gets its share as a drop, the wall keeps the rest),
    then formations (the particle's cap, plus the wall's re-wetting share in keep mode),
@@ -322,7 +320,7 @@ void WallLiquidBridges::gather(LAMMPS *lmp, std::vector<double> &local, std::vec
 
 void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, int)> &history)
 {
-  gather(lmp, events_local, events_all);
+  events.gather(lmp->world, lmp->comm->nprocs, events_local, events_all);
   events_local.clear();
   const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
   if (nevents == 0) return;
@@ -367,7 +365,7 @@ void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, i
 
   // the wall re-wets in proportion to what the particle gives: share S of the bridge comes
   // from the reservoir, as long as it lasts (the bridge splits the same way at rupture)
-  gather(lmp, replies_local, replies_all);
+  events.gather(lmp->world, lmp->comm->nprocs, replies_local, replies_all);
   const int nreplies = static_cast<int>(replies_all.size()) / REPLY_SIZE;
   order.resize(nreplies);
   std::iota(order.begin(), order.end(), 0);
@@ -466,18 +464,8 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   history_update = update->setupflag ? 0 : 1;
   model->history_update = history_update;
 
-  if (neighbor->ago == 0 && fix_rigid) {
-    int tmp;
-    auto *body = (int *) fix_rigid->extract("body", tmp);
-    auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
-    if (atom->nmax > nmax) {
-      memory->destroy(mass_rigid);
-      nmax = atom->nmax;
-      memory->create(mass_rigid, nmax, "wall/gran/liquid:mass_rigid");
-    }
-    for (int i = 0; i < atom->nlocal; i++)
-      mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
-  }
+  if (neighbor->ago == 0 && fix_rigid)
+    WallLiquidBridges::update_rigid_masses(lmp, fix_rigid, mass_rigid, nmax, "wall/gran/liquid:mass_rigid");
 
   // wall position and velocity, as fix wall/gran
   double wlo = lo, whi = hi;

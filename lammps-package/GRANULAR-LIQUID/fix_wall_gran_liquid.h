@@ -17,6 +17,7 @@ FixStyle(wall/gran/liquid,FixWallGranLiquid);
 #define LMP_FIX_WALL_GRAN_LIQUID_H
 
 #include "fix_wall_gran.h"
+#include "granular_liquid_events.h"
 #include "granular_liquid_settings.h"
 #include "liquid_holder.h"
 
@@ -49,6 +50,9 @@ class WallLiquidBridges {
 
   WallLiquidBridges();
   ~WallLiquidBridges();
+  // rigid-body masses of the owned atoms, as the granular wall fixes use them
+  static void update_rigid_masses(LAMMPS *lmp, class Fix *fix_rigid, double *&mass_rigid,
+                                  int &nmax, const char *name);
   void parse(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg);
   // checks, and the exact sphere-plane tables (young/laplace, rupture exact) per particle type
   void init(LAMMPS *lmp, const std::string &who, bool dry_model_beyond_contact);
@@ -86,8 +90,7 @@ class WallLiquidBridges {
   std::vector<std::vector<double>> table_keys;
   void build_tables(LAMMPS *lmp, const std::string &who);
   std::vector<double> events_local, events_all, replies_local, replies_all;
-  std::vector<int> recvcounts, displs;
-  void gather(LAMMPS *lmp, std::vector<double> &local, std::vector<double> &all);
+  EventGather events;
 };
 
 class FixWallGranLiquid : public FixWallGran, public LiquidHolder {

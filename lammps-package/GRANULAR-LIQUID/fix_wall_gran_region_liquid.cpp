@@ -179,18 +179,8 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
   history_update = update->setupflag ? 0 : 1;
   model->history_update = history_update;
 
-  if (neighbor->ago == 0 && fix_rigid) {
-    int tmp;
-    auto *body = (int *) fix_rigid->extract("body", tmp);
-    auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
-    if (atom->nmax > nmax) {
-      memory->destroy(mass_rigid);
-      nmax = atom->nmax;
-      memory->create(mass_rigid, nmax, "wall/gran/region/liquid:mass_rigid");
-    }
-    for (int i = 0; i < atom->nlocal; i++)
-      mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
-  }
+  if (neighbor->ago == 0 && fix_rigid)
+    WallLiquidBridges::update_rigid_masses(lmp, fix_rigid, mass_rigid, nmax, "wall/gran/region/liquid:mass_rigid");
 
   // current motion of the region; set_velocity() also moves prev to this step: once per step
   const int regiondynamic = region->dynamic_check();

@@ -737,30 +737,6 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   pvector[NOUTSIDE] = noutside;
 }
 
-/* ---------------------------------------------------------------------- */
-
-void PairGranularLiquid::gather(std::vector<double> &local, std::vector<double> &all)
-{
-  const int nprocs = comm->nprocs;
-  int nmine = static_cast<int>(local.size());
-  if (nprocs == 1) {
-    all = local;
-    return;
-  }
-  recvcounts.resize(nprocs);
-  displs.resize(nprocs);
-  MPI_Allgather(&nmine, 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < nprocs; ++p) {
-    displs[p] = total;
-    total += recvcounts[p];
-  }
-  all.resize(total);
-  if (total > 0)
-    MPI_Allgatherv(local.data(), nmine, MPI_DOUBLE, all.data(), recvcounts.data(), displs.data(),
-                   MPI_DOUBLE, world);
-}
-
 /* ----------------------------------------------------------------------
    apply the events of all ranks in the order of (kind, tag_lo, tag_hi): every particle
    sees its ruptures and then its new bridges sorted by the partner's ID
@@ -768,7 +744,7 @@ void PairGranularLiquid::gather(std::vector<double> &local, std::vector<double> 
 
 void PairGranularLiquid::process_events()
 {
-  gather(events_local, events_all);
+  events.gather(world, comm->nprocs, events_local, events_all);
   const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
   if (nevents == 0) return;
 
@@ -818,7 +794,7 @@ void PairGranularLiquid::process_events()
   if (!any_formation) return;
 
   // the owners' contributions go to every copy of the new bridge
-  gather(replies_local, replies_all);
+  events.gather(world, comm->nprocs, replies_local, replies_all);
   std::map<std::pair<tagint, tagint>, std::pair<double, double>> bridges;
   for (size_t m = 0; m < replies_all.size(); m += REPLY_SIZE) {
     const double *rep = &replies_all[m];

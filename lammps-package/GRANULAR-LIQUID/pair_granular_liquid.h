@@ -16,6 +16,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #ifndef LMP_PAIR_GRANULAR_LIQUID_H
 #define LMP_PAIR_GRANULAR_LIQUID_H
 
+#include "granular_liquid_events.h"
 #include "granular_liquid_settings.h"
 #include "liquid_holder.h"
 #include "atom.h"
@@ -88,7 +89,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   std::vector<double> events_local, events_all, replies_local, replies_all;
   std::vector<int> scratch_indices;
   std::vector<double> scratch_weights;
-  std::vector<int> recvcounts, displs;
+  EventGather events;
   double *attribution;          // per-atom scratch for attribute_liquid()
   int nmax_attribution;
 
@@ -110,7 +111,6 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
                           double rj) const;
   void split(const BridgeParams &, int itype, int jtype, double volume, double ri, double rj,
              double ci, double cj, double &vi, double &vj) const;
-  void gather(std::vector<double> &local, std::vector<double> &all);
   void process_events();
   void set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
   // one copy of each pair decides on events: with newton off a pair of an owned and a ghost

@@ -11,6 +11,7 @@
 
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
+#include "liquid_sum.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
@@ -114,12 +115,14 @@ void ComputeLiquidBudget::compute_vector()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  double on_particles = 0.0;
+  GranularLiquid::CompensatedSum on_particles;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    for (int k = 0; k < npoints; ++k) on_particles += liquid[i][k];
+    for (int k = 0; k < npoints; ++k) on_particles.add(liquid[i][k]);
   }
-  MPI_Allreduce(&on_particles, &budget[PARTICLES], 1, MPI_DOUBLE, MPI_SUM, world);
+  double parts[2] = {on_particles.sum, on_particles.compensation}, parts_all[2];
+  MPI_Allreduce(parts, parts_all, 2, MPI_DOUBLE, MPI_SUM, world);
+  budget[PARTICLES] = parts_all[0] + parts_all[1];
 
   // liquid_held() is collective: every rank walks the same list in the same order
   budget[BRIDGES] = budget[WALLS] = 0.0;

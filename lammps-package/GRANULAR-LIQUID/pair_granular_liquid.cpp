@@ -38,6 +38,7 @@
 #include "liquid_drop.h"
 #include "liquid_lattice.h"
 #include "liquid_rotation.h"
+#include "liquid_sum.h"
 #include "liquid_transfer.h"
 #include "math_const.h"
 #include "math_extra.h"
@@ -933,7 +934,7 @@ void PairGranularLiquid::rebuild_history_after_migration()
 
 double PairGranularLiquid::liquid_held()
 {
-  double local = 0.0;
+  GL::CompensatedSum local;
   if (list && fix_history && fix_history->firstvalue) {
     for (int ii = 0; ii < list->inum; ii++) {
       const int i = list->ilist[ii];
@@ -942,13 +943,14 @@ double PairGranularLiquid::liquid_held()
         const int j = list->firstneigh[i][jj] & NEIGHMASK;
         if (!is_master_copy(i, j)) continue;
         const double *liq = &fix_history->firstvalue[i][size_history * jj + granular_history];
-        local += liq[0] + liq[1];
+        local.add(liq[SLOT_LO]);
+        local.add(liq[SLOT_HI]);
       }
     }
   }
-  double all = 0.0;
-  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all;
+  double parts[2] = {local.sum, local.compensation}, parts_all[2];
+  MPI_Allreduce(parts, parts_all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return parts_all[0] + parts_all[1];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -57,6 +57,11 @@ class PairConservation(unittest.TestCase):
         self.assertGreater(initial, 0.0)
         worst = max(abs(row["v_total"] - initial) / initial for row in rows)
         self.assertLess(worst, 1e-12, "%s: liquid drifts by %.3g relative" % (label, worst))
+        # compute liquid/budget sums with compensation: what remains is the round-off of the
+        # liquid moved, not of the sum
+        budget = rows[0]["c_budget[4]"]
+        worst = max(abs(row["c_budget[4]"] - budget) / budget for row in rows)
+        self.assertLess(worst, 1e-14, "%s: budget drifts by %.3g relative" % (label, worst))
         return initial
 
     def test_liquid_is_conserved_with_busy_bridges(self):

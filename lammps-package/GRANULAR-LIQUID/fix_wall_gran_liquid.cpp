@@ -285,10 +285,16 @@ void WallLiquidBridges::build_tables(LAMMPS *lmp, const std::string &who)
           GL::YoungLaplaceBridge::sphere_plane(radius, theta_p, settings.theta_i), vbottom, vtop,
           settings.surface_tension);
     } catch (std::exception &e) {
-      lmp->error->all(FLERR, Error::NOLASTLINE, "Fix {}: cannot build the exact sphere-plane "
-                      "table of type {} (radius {}, contact angles {} / {} deg, volumes {} to "
-                      "{}): {}; use a closed-form law and rupture", who, t, radius,
-                      theta_p * RAD2DEG, settings.theta_i * RAD2DEG, vbottom, vtop, e.what());
+      // documented fallback: the closed-form Mikami particle-wall laws
+      tables[t].reset();
+      table_keys[t] = key;
+      if (lmp->comm->me == 0)
+        lmp->error->warning(FLERR, "Fix {}: no exact sphere-plane table for type {} (radius {}, "
+                            "contact angles {} / {} deg, volumes {} to {}): {}; this type uses "
+                            "the Mikami particle-wall laws instead", who, t, radius,
+                            theta_p * RAD2DEG, settings.theta_i * RAD2DEG, vbottom, vtop,
+                            e.what());
+      continue;
     }
     table_keys[t] = key;
     if (lmp->comm->me == 0)

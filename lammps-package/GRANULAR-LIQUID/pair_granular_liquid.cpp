@@ -493,11 +493,17 @@ void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double 
         GL::YoungLaplaceBridge(ri, rj, bp.theta_i, bp.theta_j), vbottom, vtop,
         bp.surface_tension);
   } catch (std::exception &e) {
-    error->all(FLERR, "Pair granular/liquid: cannot build the exact Young-Laplace table of "
-                      "types {} {} (radii {} {}, contact angles {} {} deg, volumes {} to {}): "
-                      "{}; use a closed-form law, rupture and transfer rule for these types",
-               i, j, ri, rj, bp.theta_i * RAD2DEG, bp.theta_j * RAD2DEG, vbottom, vtop,
-               e.what());
+    // documented fallback: the closed-form laws, the split by particle volume
+    tables[index].reset();
+    table_keys[index] = key;
+    if (comm->me == 0)
+      error->warning(FLERR, "Pair granular/liquid: no exact Young-Laplace table for types {} {} "
+                            "(radii {} {}, contact angles {} {} deg, volumes {} to {}): {}; "
+                            "these types use the Mikami force and rupture laws and the split by "
+                            "particle volume instead",
+                     i, j, ri, rj, bp.theta_i * RAD2DEG, bp.theta_j * RAD2DEG, vbottom, vtop,
+                     e.what());
+    return;
   }
   table_keys[index] = key;
   if (comm->me == 0)

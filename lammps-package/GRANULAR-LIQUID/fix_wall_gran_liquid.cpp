@@ -230,6 +230,64 @@ double WallLiquidBridges::rupture_distance(double volume, double radius, int typ
                                    pair->particle_contact_angle(type), settings.theta_i);
 }
 
+/* ---------------------------------------------------------------------- */
+
+bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool history_update,
+                                       int dry_history, double r, double meff, double *vi,
+                                       double *omegai, double *torque_i, double radius, int type,
+                                       double *forces) const
+{
+  double *history = model->history;
+  double *liq = history + dry_history;
+  const double volume = liq[SLOT_VOLUME];
+  const bool bridged = volume > 0.0;
+  forces[0] = forces[1] = forces[2] = 0.0;
+  if (contact) {
+    // during setup a new contact is not marked, so that its bridge forms in the first step
+    if (history_update || bridged) liq[SLOT_TOUCH] = 1.0;
+    model->meff = meff;
+    model->vi = vi;
+    model->omegai = omegai;
+    model->calculate_forces();
+    MathExtra::copy3(model->forces, forces);
+    MathExtra::add3(torque_i, model->torquesi, torque_i);
+  } else {
+    // apart: no dry law; its history starts afresh at the next contact
+    for (int m = 0; m < dry_history; m++) history[m] = 0.0;
+    if (!bridged) {
+      liq[SLOT_TOUCH] = 0.0;
+      return false;
+    }
+    liq[SLOT_TOUCH] = 1.0;
+  }
+
+  if (bridged && r > 0.0) {
+    // sphere-plane law, attraction along the wall normal (region walls: curvature neglected)
+    const double gap = contact ? 0.0 : r - radius;
+    const double fcap = force(gap, volume, radius, type);
+    for (int d = 0; d < 3; ++d) {
+      forces[d] -= fcap * model->dx[d] / r;
+      liq[SLOT_NX + d] = -model->dx[d] / r;
+    }
+  }
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::store_contact(double *row, const double *xi, const GranularModel *model,
+                                      double radius, const double *forces, bool contact)
+{
+  row[0] = 1.0;
+  for (int d = 0; d < 3; ++d) {
+    row[1 + d] = forces[d];
+    row[4 + d] = xi[d] - model->dx[d];
+  }
+  row[7] = radius;
+  if (contact)
+    for (int n = 0; n < model->nsvector; n++) row[8 + n] = model->svector[n];
+}
+
 /* ----------------------------------------------------------------------
    exact sphere-plane bridges of every particle type, tabulated up to the largest bridge
    a particle can form with the wall (its cap share of the largest liquid load, plus what a
@@ -547,60 +605,23 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     double *history = history_one[i];
-    double *liq = history + dry_history;
-    const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
-    const bool bridged = volume > 0.0;
-
     wall_vector(i, model->dx);
     model->radi = radius[i];
     model->radj = 0.0;
     model->i = i;
-    model->touch = liq[WallLiquidBridges::SLOT_TOUCH] != 0.0;
+    model->touch = history[dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
     model->history = history;
     const bool contact = model->check_contact();
 
-    double forces[3] = {0.0, 0.0, 0.0};
-    const double r = fabs(model->dx[wallstyle]);
-    if (contact) {
-      // during setup a new contact is not marked, so that its bridge forms in the first step
-      if (history_update || bridged) liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
-      double meff = rmass[i];
-      if (fix_rigid && mass_rigid[i] > 0.0) meff = mass_rigid[i];
-      model->meff = meff;
-      model->vi = v[i];
-      model->omegai = omega_atom[i];
-      model->calculate_forces();
-      MathExtra::copy3(model->forces, forces);
-      MathExtra::add3(torque[i], model->torquesi, torque[i]);
-    } else {
-      // apart: no dry law; its history starts afresh at the next contact
-      for (int m = 0; m < dry_history; m++) history[m] = 0.0;
-      if (!bridged) {
-        liq[WallLiquidBridges::SLOT_TOUCH] = 0.0;
-        continue;
-      }
-      liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
-    }
-
-    if (bridged && r > 0.0) {
-      const double gap = contact ? 0.0 : r - radius[i];
-      const double fcap = liquid.force(gap, volume, radius[i], type[i]);
-      // attraction towards the wall, along the wall normal
-      for (int d = 0; d < 3; ++d) forces[d] -= fcap * model->dx[d] / r;
-      for (int d = 0; d < 3; ++d) liq[WallLiquidBridges::SLOT_NX + d] = -model->dx[d] / r;
-    }
+    const double meff = (fix_rigid && mass_rigid[i] > 0.0) ? mass_rigid[i] : rmass[i];
+    double forces[3];
+    if (!liquid.contact_forces(model, contact, history_update, dry_history,
+                               fabs(model->dx[wallstyle]), meff, v[i], omega_atom[i], torque[i],
+                               radius[i], type[i], forces))
+      continue;
     MathExtra::add3(f[i], forces, f[i]);
-
-    if (peratom_flag) {
-      array_atom[i][0] = 1.0;
-      for (int d = 0; d < 3; ++d) {
-        array_atom[i][1 + d] = forces[d];
-        array_atom[i][4 + d] = x[i][d] - model->dx[d];
-      }
-      array_atom[i][7] = radius[i];
-      if (contact)
-        for (int n = 0; n < model->nsvector; n++) array_atom[i][8 + n] = model->svector[n];
-    }
+    if (peratom_flag)
+      WallLiquidBridges::store_contact(array_atom[i], x[i], model, radius[i], forces, contact);
   }
 
   update_wall_image(wlo, whi);

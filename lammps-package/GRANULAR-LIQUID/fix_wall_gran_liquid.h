@@ -32,6 +32,9 @@ class BridgeTable;
 }
 
 namespace LAMMPS_NS {
+namespace Granular_NS {
+  class GranularModel;
+}
 
 class PairGranularLiquid;
 
@@ -61,6 +64,17 @@ class WallLiquidBridges {
   // sphere-plane capillary force and rupture distance of a bridge of volume V to particle i
   double force(double gap, double volume, double radius, int type) const;
   double rupture_distance(double volume, double radius, int type) const;
+
+  // forces of one wall contact of owned atom i, whose model (geometry, history, vj) is set
+  // and checked: the dry law in contact (its torque added to torque_i), the capillary force
+  // while bridged (r: centre-wall distance); false if the contact is neither touching nor
+  // bridged, so there is nothing to apply
+  bool contact_forces(Granular_NS::GranularModel *model, bool contact, bool history_update,
+                      int dry_history, double r, double meff, double *vi, double *omegai,
+                      double *torque_i, double radius, int type, double *forces) const;
+  // the row of the per-atom contacts array of fix wall/gran for that contact
+  static void store_contact(double *row, const double *xi, const Granular_NS::GranularModel *model,
+                            double radius, const double *forces, bool contact);
 
   // events found by the owner of particle tag; slot identifies the contact on the owner
   void add_formation(double tag, int slot, const double *n_to_wall);

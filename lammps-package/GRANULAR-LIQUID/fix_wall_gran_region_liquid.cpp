@@ -224,9 +224,6 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
     for (int ic = 0; ic < nc; ic++) {
       const auto &c = region->contact[ic];
       double *history = history_many[i][contact_slot[ic]];
-      double *liq = history + dry_history;
-      const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
-      const bool bridged = volume > 0.0;
 
       model->dx[0] = c.delx;
       model->dx[1] = c.dely;
@@ -236,55 +233,22 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
       model->r = c.r;
       model->i = i;
       model->j = ic;
-      model->touch = liq[WallLiquidBridges::SLOT_TOUCH] != 0.0;
+      model->touch = history[dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
       model->history = history;
       const bool contact = model->check_contact();
 
-      double forces[3] = {0.0, 0.0, 0.0};
       if (contact) {
-        // during setup a new contact is not marked, so that its bridge forms in the first step
-        if (history_update || bridged) liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
         if (regiondynamic) region->velocity_contact(vwall, x[i], ic);
         model->vj = vwall;
-        double meff = rmass[i];
-        if (fix_rigid && mass_rigid[i] > 0.0) meff = mass_rigid[i];
-        model->meff = meff;
-        model->vi = v[i];
-        model->omegai = omega_atom[i];
-        model->calculate_forces();
-        MathExtra::copy3(model->forces, forces);
-        MathExtra::add3(torque[i], model->torquesi, torque[i]);
-      } else {
-        // apart: no dry law; its history starts afresh at the next contact
-        for (int k = 0; k < dry_history; k++) history[k] = 0.0;
-        if (!bridged) {
-          liq[WallLiquidBridges::SLOT_TOUCH] = 0.0;
-          continue;
-        }
-        liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
       }
-
-      if (bridged && c.r > 0.0) {
-        // sphere-plane law: the wall's curvature is neglected for the bridge
-        const double gap = contact ? 0.0 : c.r - radius[i];
-        const double fcap = liquid.force(gap, volume, radius[i], type[i]);
-        for (int d = 0; d < 3; ++d) {
-          forces[d] -= fcap * model->dx[d] / c.r;
-          liq[WallLiquidBridges::SLOT_NX + d] = -model->dx[d] / c.r;
-        }
-      }
+      const double meff = (fix_rigid && mass_rigid[i] > 0.0) ? mass_rigid[i] : rmass[i];
+      double forces[3];
+      if (!liquid.contact_forces(model, contact, history_update, dry_history, c.r, meff, v[i],
+                                 omega_atom[i], torque[i], radius[i], type[i], forces))
+        continue;
       MathExtra::add3(f[i], forces, f[i]);
-
-      if (peratom_flag) {
-        array_atom[i][0] = 1.0;
-        for (int d = 0; d < 3; ++d) {
-          array_atom[i][1 + d] = forces[d];
-          array_atom[i][4 + d] = x[i][d] - model->dx[d];
-        }
-        array_atom[i][7] = radius[i];
-        if (contact)
-          for (int n = 0; n < model->nsvector; n++) array_atom[i][8 + n] = model->svector[n];
-      }
+      if (peratom_flag)
+        WallLiquidBridges::store_contact(array_atom[i], x[i], model, radius[i], forces, contact);
     }
   }
 }

@@ -84,6 +84,9 @@ class PairLiquidTest : public LAMMPSTest {
   {
     BEGIN_HIDE_OUTPUT();
     command("fix pull filler move linear " + std::to_string(speed) + " 0 0");
+    // runs with "pre no" skip init(), and a new fix move has no time step before it: without
+    // one full setup it moves by whatever its uninitialized members hold
+    command("run 0 post no");
     END_HIDE_OUTPUT();
   }
 

@@ -558,6 +558,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 
   // pass 1: bridges that form or rupture in this step (master copies only); no events are
   // looked for during setup, so that run 0 and the first step of a run agree
+  if (!history_update || neighbor->ago == 0 || candidate_start.size() != (size_t) inum + 1)
+    find_candidates();
+  const int *candidates = candidate_jj.data();
+
   events_local.clear();
   if (history_update) {
     for (int ii = 0; ii < inum; ii++) {
@@ -565,11 +569,9 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       int *touch = firsttouch[i];
       double *allhistory = firsthistory[i];
       int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        int j = jlist[jj];
-        if (special_lj[sbmask(j)] == 0.0) continue;
-        j &= NEIGHMASK;
+      for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
+        const int jj = candidates[c];
+        const int j = jlist[jj] & NEIGHMASK;
         // most pairs are apart and were apart in the last step (touch 0: no bridge either)
         const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
         const double rsq = dx * dx + dy * dy + dz * dz;
@@ -622,34 +624,31 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
 
-    for (int jj = 0; jj < jnum; jj++) {
+    for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
+      const int jj = candidates[c];
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;
-      if (factor_lj == 0.0) continue;
-      const int jtype = type[j];
-      GranularModel *model = models_list[types_indices[itype][jtype]];
+
+      // many candidates are apart and unbridged: dismiss them before the history and the
+      // granular model are touched (a bridge always has its touch flag set)
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      const bool apart = delx * delx + dely * dely + delz * delz >= radsum * radsum;
+      if (apart && !touch[jj]) continue;
       double *history = &allhistory[size_history * jj];
       const double *liq = history + granular_history;
       const double vbridge = liq[0] + liq[1];
       const bool bridged = vbridge > 0.0;
-
-      // most neighbors of a wet system are beyond contact and unbridged (the cutoff covers
-      // the rupture distance): dismiss them before the granular model is set up
-      if (!bridged) {
-        const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
-        const double delz = x[i][2] - x[j][2];
-        const double radsum = radius[i] + radius[j];
-        if (delx * delx + dely * dely + delz * delz >= radsum * radsum) {
-          if (touch[jj]) {
-            touch[jj] = 0;
-            for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
-          }
-          continue;
-        }
+      if (apart && !bridged) {
+        touch[jj] = 0;
+        for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
+        continue;
       }
+      const int jtype = type[j];
+      GranularModel *model = models_list[types_indices[itype][jtype]];
 
       model->xi = x[i];
       model->xj = x[j];
@@ -742,6 +741,36 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   pvector[NRUPTURED] = global_share * nruptured;
   pvector[NCLIPPED] = global_share * nclipped;
   pvector[NOUTSIDE] = noutside;
+}
+
+/* ----------------------------------------------------------------------
+   pairs that can touch or be bridged before the next neighbor list rebuild (see header)
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::find_candidates()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  double *special_lj = force->special_lj;
+  const double skin = neighbor->skin;
+  const int inum = list->inum;
+  candidate_start.resize(inum + 1);
+  candidate_jj.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *touch = fix_history->firstflag[i];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    candidate_start[ii] = (int) candidate_jj.size();
+    for (int jj = 0; jj < jnum; jj++) {
+      if (special_lj[sbmask(jlist[jj])] == 0.0) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double reach = radius[i] + radius[j] + skin;
+      if (touch[jj] || dx * dx + dy * dy + dz * dz < reach * reach) candidate_jj.push_back(jj);
+    }
+  }
+  candidate_start[inum] = (int) candidate_jj.size();
 }
 
 /* ----------------------------------------------------------------------
@@ -931,6 +960,7 @@ void PairGranularLiquid::transfer_history(double *source, double *target, int, i
 void PairGranularLiquid::rebuild_history_after_migration()
 {
   if (!fix_history || !list || neighbor->lastcall < 0) return;
+  candidate_start.clear();
   if (neighbor->style) neighbor->setup_bins();
   neighbor->build(1);
   fix_history->post_neighbor();

@@ -112,6 +112,14 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   void split(const BridgeParams &, int itype, int jtype, double volume, double ri, double rj,
              double ci, double cj, double &vi, double &vj) const;
   void process_events();
+
+  // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
+  // those touching, or within the skin of contact, when it was built (no atom moves more
+  // than half the skin in between). Both passes visit only these; the rest of the longer
+  // wet list (kept for the pairs that separate with a bridge) costs only at the rebuild.
+  // Entries candidate_start[ii] .. candidate_start[ii + 1] - 1 of candidate_jj
+  std::vector<int> candidate_start, candidate_jj;
+  void find_candidates();
   void set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
   // one copy of each pair decides on events: with newton off a pair of an owned and a ghost
   // atom is held by two ranks, and the one owning the lower ID decides

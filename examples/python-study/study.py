@@ -58,7 +58,7 @@ def parse_args(argv=None):
     p.add_argument("--refill", action="store_true", help="fill again even if drum.data exists")
     p.add_argument("--reuse", action="store_true",
                    help="do not rerun cases whose case.<name>.csv already reaches --trot "
-                        "(same fill); only plot them")
+                        "(same fill; a longer case is cut at --trot); only plot them")
     p.add_argument("--rupture", default="exact",
                    help="rupture rule of the pair style (exact needs theta_j below ~70 deg: "
                         "the Young-Laplace tables fail at 75 and 90 deg; use mikami there)")
@@ -139,32 +139,38 @@ def run_case(args, spec):
                       "rupture": args.rupture})
     lmp.file(os.path.join(HERE, "in.drum_case"))
     nsteps = int(round(args.trot / DT))
-    rows = []
-    lmp.command("run 0 post no")
-    rows.append(sample(lmp, np))
-    done = 0
-    start = walltime.time()
-    while done < nsteps:
-        chunk = min(args.every, nsteps - done)
-        lmp.command("run %d pre no post no" % chunk)
-        done += chunk
-        rows.append(sample(lmp, np))
-    lmp.close()
+    # the table grows row by row, so that a long case can be looked at while it runs
     path = os.path.join(args.out, "case.%s.csv" % name)
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(FIELDS)
-        for row in rows:
+
+        def record():
+            row = sample(lmp, np)
             writer.writerow([repr(row[f]) for f in FIELDS])
+            handle.flush()
+
+        lmp.command("run 0 post no")
+        record()
+        done = 0
+        start = walltime.time()
+        while done < nsteps:
+            chunk = min(args.every, nsteps - done)
+            lmp.command("run %d pre no post no" % chunk)
+            done += chunk
+            record()
+    lmp.close()
     print("case %s: N' = %s, theta_j = %s deg, %d steps (%.3g s), %.0f s wall time"
           % (name, npoints, angle, nsteps, nsteps * DT, walltime.time() - start))
 
 
-def read_case(path):
+def read_case(path, tmax=None):
     with open(path) as handle:
         reader = csv.reader(handle)
         header = next(reader)
         rows = [[float(v) for v in line] for line in reader]
+    if tmax is not None:
+        rows = [row for row in rows if row[1] < tmax + 0.5 * DT]
     return {name: [row[i] for row in rows] for i, name in enumerate(header)}
 
 
@@ -198,7 +204,7 @@ def plot(args, cases, results):
         fig, ax = plt.subplots(figsize=(6.4, 4.4))
         for name, n, theta in sweep:
             r = results[name]
-            tmax = r["time"][-1] or 1.0
+            tmax = args.trot
             ax.plot([t / tmax for t in r["time"]], [100 * v for v in r[key]],
                     label=label(n, theta))
         ax.set_xlabel(r"$t_M / t_\mathrm{max}$  ($t_\mathrm{max}$ = %.3g s of rotation)"
@@ -216,7 +222,7 @@ def plot(args, cases, results):
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         for name, n, theta in sorted(angle_cases, key=lambda c: c[2]):
             r = results[name]
-            tmax = r["time"][-1] or 1.0
+            tmax = args.trot
             x = [t / tmax for t in r["time"]]
             axes[0].plot(x, [100 * v for v in r["a_j"]], label=label(n, theta))
             axes[1].plot(x, [100 * v for v in r["y_w"]], label=label(n, theta))
@@ -250,9 +256,9 @@ def main():
             if not os.path.exists(path) or os.path.getmtime(path) < os.path.getmtime(
                     os.path.join(args.out, "drum.data")):
                 return False
-            return abs(read_case(path)["time"][-1] - args.trot) < 0.5 * DT
+            return read_case(path)["time"][-1] > args.trot - 0.5 * DT
         pending = [c for c in cases if not done(c[0])]
-        print("reuse: %d of %d cases already done" % (len(cases) - len(pending), len(cases)))
+        print("reuse: %d of %d cases already reach --trot" % (len(cases) - len(pending), len(cases)))
     procs = []
     failed = []
     while pending or procs:
@@ -269,7 +275,8 @@ def main():
         walltime.sleep(0.2)
     if failed:
         raise SystemExit("cases failed: %s (see log.<case> in %s)" % (", ".join(failed), args.out))
-    results = {name: read_case(os.path.join(args.out, "case.%s.csv" % name))
+    # all cases are compared at the same times: a reused longer case is cut at --trot
+    results = {name: read_case(os.path.join(args.out, "case.%s.csv" % name), args.trot)
                for name, _, _ in cases}
     summary = {"trot": args.trot, "tfill": args.tfill, "nfiller": args.nfiller,
                "nadditive": args.nadditive, "wall": args.wall, "cases": {}}

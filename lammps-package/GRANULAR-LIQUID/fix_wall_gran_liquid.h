@@ -17,95 +17,10 @@ FixStyle(wall/gran/liquid,FixWallGranLiquid);
 #define LMP_FIX_WALL_GRAN_LIQUID_H
 
 #include "fix_wall_gran.h"
-#include "granular_liquid_events.h"
-#include "granular_liquid_settings.h"
 #include "liquid_holder.h"
-
-#include <cstdio>
-#include <functional>
-#include <memory>
-#include <string>
-#include <vector>
-
-namespace GranularLiquid {
-class BridgeTable;
-}
+#include "wall_liquid_bridges.h"
 
 namespace LAMMPS_NS {
-namespace Granular_NS {
-  class GranularModel;
-}
-
-class PairGranularLiquid;
-
-// The liquid-bridge sub-model of a granular wall, shared by fix wall/gran/liquid and
-// fix wall/gran/region/liquid: settings, laws, the wall reservoir, counters and the
-// deterministic processing of formation and rupture events gathered from all ranks.
-class WallLiquidBridges {
- public:
-  // per-contact values appended to the wall history of the dry model
-  enum { SLOT_TOUCH, SLOT_VOLUME, SLOT_NX, SLOT_NY, SLOT_NZ, NSLOTS };
-  enum { WALL_LIQUID_NONE, WALL_LIQUID_KEEP };
-  enum { OUT_NBRIDGES, OUT_VBRIDGES, OUT_RESERVOIR, OUT_FORMED, OUT_RUPTURED, NOUTPUT };
-
-  // index of the "liquid" keyword in arg: the wall/gran arguments end before it
-  static int liquid_start(LAMMPS *lmp, const char *who, int narg, char **arg);
-
-  WallLiquidBridges();
-  ~WallLiquidBridges();
-  // rigid-body masses of the owned atoms, as the granular wall fixes use them
-  static void update_rigid_masses(LAMMPS *lmp, class Fix *fix_rigid, double *&mass_rigid,
-                                  int &nmax, const char *name);
-  void parse(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg);
-  // checks, and the exact sphere-plane tables (young/laplace, rupture exact) per particle type
-  void init(LAMMPS *lmp, const std::string &who, bool dry_model_beyond_contact);
-
-  bool wet() const { return settings.wet != 0; }
-  // sphere-plane capillary force and rupture distance of a bridge of volume V to particle i
-  double force(double gap, double volume, double radius, int type) const;
-  double rupture_distance(double volume, double radius, int type) const;
-
-  // forces of one wall contact of owned atom i, whose model (geometry, history, vj) is set
-  // and checked: the dry law in contact (its torque added to torque_i), the capillary force
-  // while bridged (r: centre-wall distance); false if the contact is neither touching nor
-  // bridged, so there is nothing to apply
-  bool contact_forces(Granular_NS::GranularModel *model, bool contact, bool history_update,
-                      int dry_history, double r, double meff, double *vi, double *omegai,
-                      double *torque_i, double radius, int type, double *forces) const;
-  // the row of the per-atom contacts array of fix wall/gran for that contact
-  static void store_contact(double *row, const double *xi, const Granular_NS::GranularModel *model,
-                            double radius, const double *forces, bool contact);
-
-  // events found by the owner of particle tag; slot identifies the contact on the owner
-  void add_formation(double tag, int slot, const double *n_to_wall);
-  void add_rupture(double tag, int key, double volume, const double *n_to_wall);
-  // applies all ranks' events in the order (ruptures, formations) x atom ID x key;
-  // history(i, slot) returns the liquid slots of contact slot of owned atom i
-  void process(LAMMPS *lmp, const std::function<double *(int, int)> &history);
-
-  void write_restart(FILE *fp) const;
-  int restart_size() const { return 3 * sizeof(double); }
-  void read_restart(const char *buf);
-  // collective: number of bridges and their liquid from the local sums
-  double output(LAMMPS *lmp, int n, double nbridges_local, double vbridges_local) const;
-
-  LiquidBridgeSettings settings;
-  double cos_wall_cap;          // cosine of the wall cap half angle
-  double wall_cap_angle;        // radians
-  int wall_liquid;              // WALL_LIQUID_*
-  double wall_share;            // keep: share of a ruptured bridge the wall keeps
-  double reservoir;             // liquid kept by the wall (identical on all ranks)
-  double nformed, nruptured;    // counters since the fix was defined (global)
-  PairGranularLiquid *pair;
-
- private:
-  // exact sphere-plane tables per particle type and their inputs
-  std::vector<std::unique_ptr<GranularLiquid::BridgeTable>> tables;
-  std::vector<std::vector<double>> table_keys;
-  void build_tables(LAMMPS *lmp, const std::string &who);
-  std::vector<double> events_local, events_all, replies_local, replies_all;
-  EventGather events;
-};
 
 class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
  public:

@@ -16,8 +16,9 @@ FixStyle(wall/gran/region/liquid,FixWallGranRegionLiquid);
 #ifndef LMP_FIX_WALL_GRAN_REGION_LIQUID_H
 #define LMP_FIX_WALL_GRAN_REGION_LIQUID_H
 
-#include "fix_wall_gran_liquid.h"
 #include "fix_wall_gran_region.h"
+#include "liquid_holder.h"
+#include "wall_liquid_bridges.h"
 
 #include <vector>
 

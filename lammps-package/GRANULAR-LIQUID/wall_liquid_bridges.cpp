@@ -1,0 +1,501 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This file is part of the GRANULAR-LIQUID package, distributed under
+   the GNU General Public License version 2.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   The liquid-bridge sub-model shared by the granular wall fixes with liquid
+   (fix wall/gran/liquid, fix wall/gran/region/liquid): keywords, the
+   sphere-plane laws and tables, the per-contact forces, the wall reservoir,
+   and the events gathered from all ranks and applied in atom-ID order.
+------------------------------------------------------------------------- */
+
+#include "wall_liquid_bridges.h"
+
+#include "atom.h"
+#include "atom_vec_sphere_liquid.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_wall.h"
+#include "force.h"
+#include "gran_sub_mod.h"
+#include "granular_model.h"
+#include "liquid_bridge_laws.h"
+#include "liquid_bridge_table.h"
+#include "liquid_bridge_volume.h"
+#include "math_const.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "pair_granular_liquid.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+#include <tuple>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using MathConst::DEG2RAD;
+using MathConst::MY_PI;
+using MathConst::RAD2DEG;
+
+namespace GL = GranularLiquid;
+
+static constexpr double BIG = 1.0e20;
+// event records: kind, tag, key (contact slot or wall id), volume, n (particle -> wall)
+static constexpr int EVENT_SIZE = 7;
+static constexpr int REPLY_SIZE = 3;      // tag, slot, volume given by the particle
+static constexpr double RUPTURE = 0.0;    // ruptures are processed before formations
+static constexpr double FORMATION = 1.0;
+// exact sphere-plane tables: volumes up to 0.05 R^3 (the solver's checked range), four decades
+static constexpr double WALL_TABLE_MAX_REDUCED_VOLUME = 0.05;
+static constexpr double WALL_TABLE_RANGE = 1.0e-4;
+static constexpr double TABLE_HEADROOM = 2.0;
+static constexpr double WALL_RADIUS_TOLERANCE = 1.0e-9;
+// as in pair granular/liquid: a lattice cap may hold 4x its share of a uniform load
+static constexpr double WALL_LATTICE_HEADROOM = 4.0;
+
+enum { XPLANE = 0, YPLANE = 1, ZPLANE = 2 };    // as fix wall/gran
+
+/* ---------------------------------------------------------------------- */
+
+int WallLiquidBridges::liquid_start(LAMMPS *lmp, const char *who, int narg, char **arg)
+{
+  // a region may be called "liquid": skip the argument of the region keyword
+  int iliquid = -1;
+  for (int iarg = 4; iarg < narg && iliquid < 0; ++iarg)
+    if (strcmp(arg[iarg], "liquid") == 0 && strcmp(arg[iarg - 1], "region") != 0) iliquid = iarg;
+  if (iliquid < 0)
+    lmp->error->all(FLERR,
+                    "Fix {} needs the liquid sub-model after the wall arguments: add "
+                    "'liquid <law> surface_tension <gamma> contact_angle <theta_wall>' "
+                    "(or 'liquid none')",
+                    who);
+  for (int iarg = 4; iarg < iliquid; ++iarg)
+    if (strcmp(arg[iarg], "heat") == 0)
+      lmp->error->all(FLERR, iarg, "Fix {} does not support heat models", who);
+
+  // errors must come before the base class registers its callbacks: its destructor cannot
+  // unregister them while the fix is not yet in the fix list
+  WallLiquidBridges check;
+  check.parse(lmp, std::string("fix ") + who, narg, arg, iliquid);
+  return iliquid;
+}
+
+/* ----------------------------------------------------------------------
+   liquid <law> surface_tension G contact_angle THETA_WALL [keywords of the pair style]
+     [wall_cap_angle A] [wall_liquid none | keep SHARE]
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::parse(LAMMPS *lmp, const std::string &who, int narg, char **arg, int iarg)
+{
+  Error *error = lmp->error;
+  wall_cap_angle = GL::DEFAULT_WALL_CAP_ANGLE;
+  wall_liquid = WALL_LIQUID_NONE;
+  wall_share = 0.0;
+  reservoir = nformed = nruptured = 0.0;
+  pair = nullptr;
+
+  auto wall_keywords = [&](int i) -> int {
+    const std::string kw = arg[i];
+    if (kw == "transfer" || kw == "drop" || kw == "max_volume")
+      error->all(FLERR, i,
+                 "{} liquid: keyword {} does not apply to walls (a ruptured wall "
+                 "bridge returns to the particle, see wall_liquid; drops follow the particle's "
+                 "pair_coeff)",
+                 who, kw);
+    if (kw == "wall_cap_angle") {
+      if (i + 2 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_cap_angle", error);
+      const double degrees = utils::numeric(FLERR, arg[i + 1], false, lmp);
+      if (!(degrees >= 0.0 && degrees <= 90.0))
+        error->all(FLERR, i + 1, "{} liquid: wall_cap_angle must be in [0, 90] degrees, got {}",
+                   who, arg[i + 1]);
+      wall_cap_angle = degrees * DEG2RAD;
+      return i + 2;
+    }
+    if (kw == "wall_liquid") {
+      if (i + 2 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_liquid", error);
+      const std::string mode = arg[i + 1];
+      if (mode == "none") {
+        wall_liquid = WALL_LIQUID_NONE;
+        wall_share = 0.0;
+        return i + 2;
+      }
+      if (mode != "keep")
+        error->all(FLERR, i + 1, "{} liquid wall_liquid: unknown value {}: expected none or keep",
+                   who, mode);
+      if (i + 3 > narg) utils::missing_cmd_args(FLERR, who + " liquid wall_liquid keep", error);
+      wall_liquid = WALL_LIQUID_KEEP;
+      wall_share = utils::numeric(FLERR, arg[i + 2], false, lmp);
+      if (!(wall_share >= 0.0 && wall_share < 1.0))
+        error->all(FLERR, i + 2, "{} liquid wall_liquid keep: share must be in [0, 1), got {}", who,
+                   arg[i + 2]);
+      return i + 3;
+    }
+    return -1;
+  };
+
+  int nangles = 0;
+  parse_liquid_settings(lmp, who, narg, arg, iarg, settings, nangles, wall_keywords);
+  cos_wall_cap = cos(wall_cap_angle);
+
+  if (!settings.wet) return;
+  if (nangles != 1)
+    error->all(FLERR,
+               "{} liquid: give one contact_angle, the wall's; the particle's comes from "
+               "pair_coeff of pair style granular/liquid",
+               who);
+  if (settings.wetting != LiquidBridgeSettings::WETTING_DEFAULT)
+    error->all(FLERR,
+               "{} liquid: wetting film/lattice is a particle property: set it in the "
+               "pair_coeff of pair style granular/liquid",
+               who);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model_beyond_contact)
+{
+  pair = dynamic_cast<PairGranularLiquid *>(lmp->force->pair);
+  if (!pair)
+    lmp->error->all(FLERR, Error::NOLASTLINE,
+                    "Fix {} requires pair style granular/liquid: it "
+                    "provides the particles' contact angle and liquid storage",
+                    who);
+  if (dry_model_beyond_contact)
+    lmp->error->all(FLERR, Error::NOLASTLINE,
+                    "Fix {} needs a dry normal model that acts only in "
+                    "contact (e.g. hertz/material)",
+                    who);
+  if (settings.wet && settings.uses_tables()) build_tables(lmp, who);
+}
+
+/* ----------------------------------------------------------------------
+   rigid-body masses of the owned atoms, as the granular wall fixes use them
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::update_rigid_masses(LAMMPS *lmp, Fix *fix_rigid, double *&mass_rigid,
+                                            int &nmax, const char *name)
+{
+  int tmp;
+  auto *body = (int *) fix_rigid->extract("body", tmp);
+  auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+  if (lmp->atom->nmax > nmax) {
+    lmp->memory->destroy(mass_rigid);
+    nmax = lmp->atom->nmax;
+    lmp->memory->create(mass_rigid, nmax, name);
+  }
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+WallLiquidBridges::WallLiquidBridges() = default;
+WallLiquidBridges::~WallLiquidBridges() = default;
+
+/* ---------------------------------------------------------------------- */
+
+double WallLiquidBridges::force(double gap, double volume, double radius, int type) const
+{
+  if (settings.force_law == LiquidBridgeSettings::FORCE_YOUNG_LAPLACE &&
+      type < (int) tables.size() && tables[type]) {
+    double value;
+    const GL::TableStatus status = tables[type]->force(volume, std::max(gap, 0.0), value);
+    if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
+      return value;
+    if (status == GL::TableStatus::RUPTURED) return 0.0;
+  }
+  // closed-form laws, also for bridges above the exact table (documented fallback)
+  return GL::capillary_force_wall(settings.law_options(), gap, volume, radius,
+                                  pair->particle_contact_angle(type), settings.theta_i,
+                                  settings.surface_tension);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double WallLiquidBridges::rupture_distance(double volume, double radius, int type) const
+{
+  if (settings.rupture_law == LiquidBridgeSettings::RUPTURE_EXACT && type < (int) tables.size() &&
+      tables[type]) {
+    double value;
+    const GL::TableStatus status = tables[type]->rupture_distance(volume, value);
+    if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
+      return value;
+  }
+  return GL::rupture_distance_wall(settings.law_options().rupture_law, volume, radius,
+                                   pair->particle_contact_angle(type), settings.theta_i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool history_update,
+                                       int dry_history, double r, double meff, double *vi,
+                                       double *omegai, double *torque_i, double radius, int type,
+                                       double *forces) const
+{
+  double *history = model->history;
+  double *liq = history + dry_history;
+  const double volume = liq[SLOT_VOLUME];
+  const bool bridged = volume > 0.0;
+  forces[0] = forces[1] = forces[2] = 0.0;
+  if (contact) {
+    // during setup a new contact is not marked, so that its bridge forms in the first step
+    if (history_update || bridged) liq[SLOT_TOUCH] = 1.0;
+    model->meff = meff;
+    model->vi = vi;
+    model->omegai = omegai;
+    model->calculate_forces();
+    MathExtra::copy3(model->forces, forces);
+    MathExtra::add3(torque_i, model->torquesi, torque_i);
+  } else {
+    // apart: no dry law; its history starts afresh at the next contact
+    for (int m = 0; m < dry_history; m++) history[m] = 0.0;
+    if (!bridged) {
+      liq[SLOT_TOUCH] = 0.0;
+      return false;
+    }
+    liq[SLOT_TOUCH] = 1.0;
+  }
+
+  if (bridged && r > 0.0) {
+    // sphere-plane law, attraction along the wall normal (region walls: curvature neglected)
+    const double gap = contact ? 0.0 : r - radius;
+    const double fcap = force(gap, volume, radius, type);
+    for (int d = 0; d < 3; ++d) {
+      forces[d] -= fcap * model->dx[d] / r;
+      liq[SLOT_NX + d] = -model->dx[d] / r;
+    }
+  }
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::store_contact(double *row, const double *xi, const GranularModel *model,
+                                      double radius, const double *forces, bool contact)
+{
+  row[0] = 1.0;
+  for (int d = 0; d < 3; ++d) {
+    row[1 + d] = forces[d];
+    row[4 + d] = xi[d] - model->dx[d];
+  }
+  row[7] = radius;
+  if (contact)
+    for (int n = 0; n < model->nsvector; n++) row[8 + n] = model->svector[n];
+}
+
+/* ----------------------------------------------------------------------
+   exact sphere-plane bridges of every particle type, tabulated up to the largest bridge
+   a particle can form with the wall (its cap share of the largest liquid load, plus what a
+   keeping wall adds), at most 0.05 R^3, the solver's checked range
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::build_tables(LAMMPS *lmp, const std::string &who)
+{
+  Atom *atom = lmp->atom;
+  const int ntypes = atom->ntypes;
+  auto *avec = AtomVecSphereLiquid::require(lmp, "Fix " + who);
+  const int npoints = avec->get_npoints();
+  std::vector<double> rmin(ntypes + 1, 1.0e300), rmax(ntypes + 1, 0.0), rmin_all(ntypes + 1),
+      rmax_all(ntypes + 1);
+  double load = 0.0, load_all = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int t = atom->type[i];
+    rmin[t] = std::min(rmin[t], atom->radius[i]);
+    rmax[t] = std::max(rmax[t], atom->radius[i]);
+    double sum = 0.0;
+    for (int k = 0; k < npoints; ++k) sum += avec->get_liquid()[i][k];
+    load = std::max(load, sum);
+  }
+  MPI_Allreduce(&rmin[1], &rmin_all[1], ntypes, MPI_DOUBLE, MPI_MIN, lmp->world);
+  MPI_Allreduce(&rmax[1], &rmax_all[1], ntypes, MPI_DOUBLE, MPI_MAX, lmp->world);
+  MPI_Allreduce(&load, &load_all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+
+  tables.resize(ntypes + 1);
+  table_keys.resize(ntypes + 1);
+  const double cap_share = 0.5 * (1.0 - cos_wall_cap);
+  for (int t = 1; t <= ntypes; ++t) {
+    if (!(rmax_all[t] > 0.0)) continue;
+    if (rmin_all[t] < (1.0 - WALL_RADIUS_TOLERANCE) * rmax_all[t])
+      lmp->error->all(FLERR, Error::NOLASTLINE,
+                      "Fix {}: the exact Young-Laplace tables need one "
+                      "radius per atom type, but type {} has radii from {} to {}",
+                      who, t, rmin_all[t], rmax_all[t]);
+    const double radius = rmax_all[t];
+    const double share = pair->uses_lattice(t) ? std::min(1.0, WALL_LATTICE_HEADROOM * cap_share)
+                                               : cap_share;
+    const double vmax = share * load_all / (1.0 - wall_share);
+    // headroom: the largest bridge must lie inside the table, not on its last node
+    const double vtop =
+        std::min(TABLE_HEADROOM * vmax, WALL_TABLE_MAX_REDUCED_VOLUME * radius * radius * radius);
+    const double vbottom = vtop * WALL_TABLE_RANGE;
+    const double theta_p = pair->particle_contact_angle(t);
+    const std::vector<double> key = {radius, theta_p, settings.theta_i, settings.surface_tension,
+                                     vtop};
+    if (tables[t] && table_keys[t] == key) continue;
+    tables[t].reset();
+    if (!(vtop > 0.0)) continue;
+    try {
+      tables[t] = std::make_unique<GL::BridgeTable>(
+          GL::YoungLaplaceBridge::sphere_plane(radius, theta_p, settings.theta_i), vbottom, vtop,
+          settings.surface_tension);
+    } catch (std::exception &e) {
+      // documented fallback: the closed-form Mikami particle-wall laws
+      tables[t].reset();
+      table_keys[t] = key;
+      if (lmp->comm->me == 0)
+        lmp->error->warning(FLERR,
+                            "Fix {}: no exact sphere-plane table for type {} (radius {}, "
+                            "contact angles {} / {} deg, volumes {} to {}): {}; this type uses "
+                            "the Mikami particle-wall laws instead",
+                            who, t, radius, theta_p * RAD2DEG, settings.theta_i * RAD2DEG, vbottom,
+                            vtop, e.what());
+      continue;
+    }
+    table_keys[t] = key;
+    if (lmp->comm->me == 0)
+      utils::logmesg(lmp,
+                     "  {}: sphere-plane Young-Laplace table for type {}: volumes {:.4g} to "
+                     "{:.4g}, built in {:.2f} s\n",
+                     who, t, vbottom, vtop, tables[t]->build_seconds());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::add_formation(double tag, int slot, const double *n)
+{
+  events_local.insert(events_local.end(), {FORMATION, tag, (double) slot, 0.0, n[0], n[1], n[2]});
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::add_rupture(double tag, int key, double volume, const double *n)
+{
+  events_local.insert(events_local.end(), {RUPTURE, tag, (double) key, volume, n[0], n[1], n[2]});
+}
+
+/* ----------------------------------------------------------------------
+   ruptures first (the particle gets its share as a drop, the wall keeps the rest),
+   then formations (the particle's cap, plus the wall's re-wetting share in keep mode),
+   each in the order of (atom ID, key) on every rank
+------------------------------------------------------------------------- */
+
+void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, int)> &history)
+{
+  events.gather(lmp->world, lmp->comm->nprocs, events_local, events_all);
+  events_local.clear();
+  const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
+  if (nevents == 0) return;
+
+  std::vector<int> order(nevents);
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [this](int e) {
+    const double *rec = &events_all[EVENT_SIZE * e];
+    return std::make_tuple(rec[0], (tagint) rec[1], (int) rec[2]);
+  };
+  std::sort(order.begin(), order.end(), [&key](int a, int b) {
+    return key(a) < key(b);
+  });
+
+  Atom *atom = lmp->atom;
+  const int nlocal = atom->nlocal;
+  auto owned = [atom, nlocal](double tag) {
+    const int i = atom->map((tagint) tag);
+    return (i >= 0 && i < nlocal) ? i : -1;
+  };
+
+  replies_local.clear();
+  bool any_formation = false;
+  for (int e : order) {
+    const double *rec = &events_all[EVENT_SIZE * e];
+    const int i = owned(rec[1]);
+    const double *n = rec + 4;
+    if (rec[0] == RUPTURE) {
+      const double volume = rec[3];
+      const double to_wall = (wall_liquid == WALL_LIQUID_KEEP) ? wall_share * volume : 0.0;
+      reservoir += to_wall;
+      if (i >= 0)
+        pair->deposit(i, n, volume - to_wall, pair->particle_contact_angle(atom->type[i]));
+      nruptured += 1.0;
+    } else {
+      any_formation = true;
+      if (i >= 0) {
+        const double given = pair->take_cap(i, n, cos_wall_cap);
+        replies_local.insert(replies_local.end(), {rec[1], rec[2], given});
+      }
+    }
+  }
+  if (!any_formation) return;
+
+  // the wall re-wets in proportion to what the particle gives: share S of the bridge comes
+  // from the reservoir, as long as it lasts (the bridge splits the same way at rupture)
+  events.gather(lmp->world, lmp->comm->nprocs, replies_local, replies_all);
+  const int nreplies = static_cast<int>(replies_all.size()) / REPLY_SIZE;
+  order.resize(nreplies);
+  std::iota(order.begin(), order.end(), 0);
+  auto reply_key = [this](int r) {
+    const double *rep = &replies_all[REPLY_SIZE * r];
+    return std::make_pair((tagint) rep[0], (int) rep[1]);
+  };
+  std::sort(order.begin(), order.end(), [&reply_key](int a, int b) {
+    return reply_key(a) < reply_key(b);
+  });
+  for (int r : order) {
+    const double *rep = &replies_all[REPLY_SIZE * r];
+    double from_wall = 0.0;
+    if (wall_liquid == WALL_LIQUID_KEEP && rep[2] > 0.0) {
+      from_wall = std::min(reservoir, rep[2] * wall_share / (1.0 - wall_share));
+      reservoir -= from_wall;
+    }
+    const double volume = rep[2] + from_wall;
+    if (volume > 0.0) nformed += 1.0;
+    const int i = owned(rep[0]);
+    if (i >= 0) history(i, (int) rep[1])[SLOT_VOLUME] = volume;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::write_restart(FILE *fp) const
+{
+  const double values[3] = {reservoir, nformed, nruptured};
+  fwrite(values, sizeof(double), 3, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::read_restart(const char *buf)
+{
+  double values[3];
+  memcpy(values, buf, sizeof(values));
+  reservoir = values[0];
+  nformed = values[1];
+  nruptured = values[2];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double WallLiquidBridges::output(LAMMPS *lmp, int n, double nbridges_local,
+                                 double vbridges_local) const
+{
+  if (n == OUT_NBRIDGES || n == OUT_VBRIDGES) {
+    const double local = (n == OUT_NBRIDGES) ? nbridges_local : vbridges_local;
+    double all = 0.0;
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, lmp->world);
+    return all;
+  }
+  if (n == OUT_RESERVOIR) return reservoir;
+  if (n == OUT_FORMED) return nformed;
+  return nruptured;
+}

@@ -29,9 +29,9 @@
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
+#include "gran_sub_mod_normal.h"
 #include "granular_liquid_settings.h"
 #include "granular_model.h"
-#include "gran_sub_mod_normal.h"
 #include "liquid_bridge_laws.h"
 #include "liquid_bridge_table.h"
 #include "liquid_bridge_volume.h"
@@ -67,8 +67,8 @@ namespace GL = GranularLiquid;
 // event records exchanged between ranks: kind, tag_lo, tag_hi, n (lo -> hi, world), a, b,
 // type_lo, type_hi; a, b = radii of lo and hi (formation) or their shares (rupture)
 static constexpr int EVENT_SIZE = 10;
-static constexpr int REPLY_SIZE = 4;    // tag_lo, tag_hi, side (0 = lo, 1 = hi), volume
-static constexpr double RUPTURE = 0.0;  // ruptures are processed before formations
+static constexpr int REPLY_SIZE = 4;      // tag_lo, tag_hi, side (0 = lo, 1 = hi), volume
+static constexpr double RUPTURE = 0.0;    // ruptures are processed before formations
 static constexpr double FORMATION = 1.0;
 enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NOUTSIDE, NEXTRA };
 
@@ -88,8 +88,8 @@ static constexpr double LATTICE_CAP_HEADROOM = 4.0;
 
 PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
     PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0), npoints(0),
-    max_liquid_type(nullptr), id_guard(nullptr), nformed(0.0), nruptured(0.0), nclipped(0.0),
-    attribution(nullptr), nmax_attribution(0)
+    avec_liquid(nullptr), max_liquid_type(nullptr), id_guard(nullptr), nformed(0.0), nruptured(0.0),
+    nclipped(0.0), attribution(nullptr), nmax_attribution(0)
 {
   // LAMMPS' pair granular never initializes its global cutoff: after read_restart without
   // a new pair_style it would be 0 and no pair would ever be found
@@ -154,9 +154,10 @@ void PairGranularLiquid::coeff(int narg, char **arg)
   for (int iarg = 2; iarg < narg; ++iarg)
     if (strcmp(arg[iarg], "liquid") == 0) iliquid = iarg;
   if (iliquid < 0)
-    error->all(FLERR, "pair_coeff for pair style granular/liquid needs the liquid sub-model: "
-                      "add 'liquid <law> surface_tension <gamma> contact_angle <theta>' or "
-                      "'liquid none'");
+    error->all(FLERR,
+               "pair_coeff for pair style granular/liquid needs the liquid sub-model: "
+               "add 'liquid <law> surface_tension <gamma> contact_angle <theta>' or "
+               "'liquid none'");
 
   // the dry contact law is parsed by pair_style granular
   PairGranular::coeff(iliquid, arg);
@@ -181,14 +182,16 @@ void PairGranularLiquid::parse_liquid(int narg, char **arg, int iarg, int ilo, i
   for (int i = ilo; i <= ihi; ++i) {
     for (int j = std::max(jlo, i); j <= jhi; ++j) {
       if (i == j && nangles == 2)
-        error->all(FLERR, "pair_coeff liquid: two contact angles are for unlike types I J; "
-                          "pair_coeff {} {} sets like types and takes one contact_angle", arg[0],
-                   arg[1]);
+        error->all(FLERR,
+                   "pair_coeff liquid: two contact angles are for unlike types I J; "
+                   "pair_coeff {} {} sets like types and takes one contact_angle",
+                   arg[0], arg[1]);
       params[i][j] = bp;
       params[j][i] = bp;
       std::swap(params[j][i].theta_i, params[j][i].theta_j);
     }
-    if (wetting_one != BridgeParams::WETTING_DEFAULT && i >= jlo && i <= jhi) wetting[i] = wetting_one;
+    if (wetting_one != BridgeParams::WETTING_DEFAULT && i >= jlo && i <= jhi)
+      wetting[i] = wetting_one;
   }
 }
 
@@ -197,27 +200,31 @@ void PairGranularLiquid::parse_liquid(int narg, char **arg, int iarg, int ilo, i
 void PairGranularLiquid::init_style()
 {
   auto *avec = AtomVecSphereLiquid::require(lmp, "Pair style granular/liquid");
+  avec_liquid = avec;
   npoints = avec->get_npoints();
   newton_pair_now = force->newton_pair;
   if (!lattice || lattice->size() != npoints)
     lattice = std::make_unique<GL::FibonacciLattice>(npoints);
   if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair style granular/liquid requires ghost atoms store velocity: use "
-                      "comm_modify vel yes");
+    error->all(FLERR,
+               "Pair style granular/liquid requires ghost atoms store velocity: use "
+               "comm_modify vel yes");
   if (heat_flag) error->all(FLERR, "Pair style granular/liquid does not support heat models");
   if (!params) error->all(FLERR, "Pair style granular/liquid: no pair_coeff given");
   if (atom->map_style == Atom::MAP_NONE)
-    error->all(FLERR, "Pair style granular/liquid requires an atom map: use atom_modify map "
-                      "array (or hash)");
+    error->all(FLERR,
+               "Pair style granular/liquid requires an atom map: use atom_modify map "
+               "array (or hash)");
 
   // the orientation of lattice particles must follow their rotation
   bool lattice_types = false;
   for (int t = 1; t <= atom->ntypes; ++t)
     if (uses_lattice(t)) lattice_types = true;
   if (lattice_types && modify->get_fix_by_style("^nve/bpm/sphere").empty() && comm->me == 0)
-    error->warning(FLERR, "Pair style granular/liquid: no fix nve/bpm/sphere integrates the "
-                          "particle orientations; the surface liquid will not turn with the "
-                          "particles");
+    error->warning(FLERR,
+                   "Pair style granular/liquid: no fix nve/bpm/sphere integrates the "
+                   "particle orientations; the surface liquid will not turn with the "
+                   "particles");
 
   // history layout: the dry contact model's values (shared by all models, as in pair
   // granular), then the liquid given to the bridge by the lower and the higher atom ID
@@ -226,11 +233,13 @@ void PairGranularLiquid::init_style()
   for (int n = 0; n < nmodels; n++) {
     GranularModel *model = models_list[n];
     if (model->nondefault_history_transfer)
-      error->all(FLERR, "Pair style granular/liquid does not support the sub-model of types "
-                        "with non-default history transfer (e.g. mdr)");
+      error->all(FLERR,
+                 "Pair style granular/liquid does not support the sub-model of types "
+                 "with non-default history transfer (e.g. mdr)");
     if (model->beyond_contact)
-      error->all(FLERR, "Pair style granular/liquid needs a dry normal model that acts only "
-                        "in contact (e.g. hertz/material), not {}",
+      error->all(FLERR,
+                 "Pair style granular/liquid needs a dry normal model that acts only "
+                 "in contact (e.g. hertz/material), not {}",
                  model->normal_model->name);
     int nsvector_total = 0;
     for (int i = 0; i < NSUBMODELS; i++) {
@@ -322,12 +331,16 @@ double PairGranularLiquid::init_one(int i, int j)
   if (!bp.set) {
     const BridgeParams &pi = params[i][i], &pj = params[j][j];
     if (!pi.set || !pj.set)
-      error->all(FLERR, "Pair style granular/liquid: no liquid sub-model for types {} {}: "
-                        "give pair_coeff {} {} ... liquid ... (or liquid none)", i, j, i, j);
+      error->all(FLERR,
+                 "Pair style granular/liquid: no liquid sub-model for types {} {}: "
+                 "give pair_coeff {} {} ... liquid ... (or liquid none)",
+                 i, j, i, j);
     if (!pi.same_law(pj))
-      error->all(FLERR, "Pair style granular/liquid: the liquid sub-models of types {} and {} "
-                        "differ (law, surface tension, rupture or transfer); set pair_coeff {} {} "
-                        "explicitly", i, j, i, j);
+      error->all(FLERR,
+                 "Pair style granular/liquid: the liquid sub-models of types {} and {} "
+                 "differ (law, surface tension, rupture or transfer); set pair_coeff {} {} "
+                 "explicitly",
+                 i, j, i, j);
     // unlike types keep both contact angles: no averaging at this point
     bp = pi;
     bp.set = 2;
@@ -335,7 +348,8 @@ double PairGranularLiquid::init_one(int i, int j)
     bp.theta_j = pj.theta_i;
     bp.drop_mode = pi.drop_mode;
     bp.max_volume = (pi.max_volume > 0.0 && pj.max_volume > 0.0)
-        ? std::max(pi.max_volume, pj.max_volume) : -1.0;
+        ? std::max(pi.max_volume, pj.max_volume)
+        : -1.0;
   }
   params[j][i] = bp;
   std::swap(params[j][i].theta_i, params[j][i].theta_j);
@@ -361,15 +375,16 @@ double PairGranularLiquid::init_one(int i, int j)
   if (bp.uses_tables()) {
     for (int t : {i, j})
       if (minrad_type[t] < (1.0 - RADIUS_TOLERANCE) * std::max(maxrad_dynamic[t], maxrad_frozen[t]))
-        error->all(FLERR, "Pair granular/liquid: the exact Young-Laplace tables need one radius "
-                          "per atom type, but type {} has radii from {} to {}",
+        error->all(FLERR,
+                   "Pair granular/liquid: the exact Young-Laplace tables need one radius "
+                   "per atom type, but type {} has radii from {} to {}",
                    t, minrad_type[t], std::max(maxrad_dynamic[t], maxrad_frozen[t]));
     build_table(std::min(i, j), std::max(i, j), i <= j ? ri : rj, i <= j ? rj : ri, vmax);
   }
 
   if (vmax > 0.0 && cutoff_type[i][j] < 0.0 && cutoff_global < 0.0) {
-    double reach = GL::rupture_distance(bp.law_options().rupture_law, vmax, ri, rj, bp.theta_i,
-                                        bp.theta_j);
+    double reach =
+        GL::rupture_distance(bp.law_options().rupture_law, vmax, ri, rj, bp.theta_i, bp.theta_j);
     reach = std::max(reach, rupture_distance(bp, i, j, vmax, ri, rj));
     cutoff = ri + rj + reach;
   }
@@ -397,9 +412,8 @@ const GL::BridgeTable *PairGranularLiquid::table_of(int itype, int jtype, bool &
 
 /* ---------------------------------------------------------------------- */
 
-double PairGranularLiquid::capillary_force(const BridgeParams &bp, int itype, int jtype,
-                                           double gap, double volume, double ri, double rj,
-                                           bool &outside) const
+double PairGranularLiquid::capillary_force(const BridgeParams &bp, int itype, int jtype, double gap,
+                                           double volume, double ri, double rj, bool &outside) const
 {
   if (bp.force_law == BridgeParams::FORCE_YOUNG_LAPLACE) {
     bool swapped;
@@ -432,8 +446,7 @@ double PairGranularLiquid::rupture_distance(const BridgeParams &bp, int itype, i
         return separation;
     }
   }
-  return GL::rupture_distance(bp.law_options().rupture_law, volume, ri, rj, bp.theta_i,
-                              bp.theta_j);
+  return GL::rupture_distance(bp.law_options().rupture_law, volume, ri, rj, bp.theta_i, bp.theta_j);
 }
 
 /* ----------------------------------------------------------------------
@@ -477,7 +490,8 @@ void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double 
   const BridgeParams &bp = params[i][j];
   const double rbig = std::max(ri, rj);
   // headroom: the largest bridge must lie inside the table, not on its last node
-  const double vtop = std::min(TABLE_HEADROOM * vmax, TABLE_MAX_REDUCED_VOLUME * rbig * rbig * rbig);
+  const double vtop =
+      std::min(TABLE_HEADROOM * vmax, TABLE_MAX_REDUCED_VOLUME * rbig * rbig * rbig);
   const double vbottom = vtop * std::pow(10.0, -TABLE_VOLUME_DECADES);
   const std::vector<double> key = {ri, rj, bp.theta_i, bp.theta_j, bp.surface_tension, vtop};
   const size_t index = static_cast<size_t>(i) * (atom->ntypes + 1) + j;
@@ -490,25 +504,26 @@ void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double 
   }
   try {
     tables[index] = std::make_unique<GL::BridgeTable>(
-        GL::YoungLaplaceBridge(ri, rj, bp.theta_i, bp.theta_j), vbottom, vtop,
-        bp.surface_tension);
+        GL::YoungLaplaceBridge(ri, rj, bp.theta_i, bp.theta_j), vbottom, vtop, bp.surface_tension);
   } catch (std::exception &e) {
     // documented fallback: the closed-form laws, the split by particle volume
     tables[index].reset();
     table_keys[index] = key;
     if (comm->me == 0)
-      error->warning(FLERR, "Pair granular/liquid: no exact Young-Laplace table for types {} {} "
-                            "(radii {} {}, contact angles {} {} deg, volumes {} to {}): {}; "
-                            "these types use the Mikami force and rupture laws and the split by "
-                            "particle volume instead",
+      error->warning(FLERR,
+                     "Pair granular/liquid: no exact Young-Laplace table for types {} {} "
+                     "(radii {} {}, contact angles {} {} deg, volumes {} to {}): {}; "
+                     "these types use the Mikami force and rupture laws and the split by "
+                     "particle volume instead",
                      i, j, ri, rj, bp.theta_i * RAD2DEG, bp.theta_j * RAD2DEG, vbottom, vtop,
                      e.what());
     return;
   }
   table_keys[index] = key;
   if (comm->me == 0)
-    utils::logmesg(lmp, "  granular/liquid: Young-Laplace table for types {} {}: volumes {:.4g} "
-                        "to {:.4g}, built in {:.2f} s\n",
+    utils::logmesg(lmp,
+                   "  granular/liquid: Young-Laplace table for types {} {}: volumes {:.4g} "
+                   "to {:.4g}, built in {:.2f} s\n",
                    i, j, vbottom, vtop, tables[index]->build_seconds());
 }
 
@@ -607,8 +622,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
             const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
             events_local.insert(events_local.end(),
                                 {RUPTURE + 2.0 * clipped, (double) tag[lo], (double) tag[hi],
-                                 n_lo_hi[0], n_lo_hi[1], n_lo_hi[2], v_lo, v_hi,
-                                 (double) type[lo], (double) type[hi]});
+                                 n_lo_hi[0], n_lo_hi[1], n_lo_hi[2], v_lo, v_hi, (double) type[lo],
+                                 (double) type[hi]});
           }
         }
       }
@@ -791,7 +806,9 @@ void PairGranularLiquid::process_events()
     const int kind = (rec[0] == FORMATION) ? 1 : 0;
     return std::make_tuple(kind, (tagint) rec[1], (tagint) rec[2]);
   };
-  std::sort(order.begin(), order.end(), [&key](int a, int b) { return key(a) < key(b); });
+  std::sort(order.begin(), order.end(), [&key](int a, int b) {
+    return key(a) < key(b);
+  });
 
   const int nlocal = atom->nlocal;
   auto local_index = [this, nlocal](tagint t) {
@@ -851,8 +868,7 @@ void PairGranularLiquid::process_events()
    zero_all: the bridge ruptured, clear the whole history and the touch flag
 ------------------------------------------------------------------------- */
 
-void PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_hi,
-                                    bool zero_all)
+void PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all)
 {
   const int nlocal = atom->nlocal;
   tagint *tag = atom->tag;
@@ -879,7 +895,8 @@ void PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_
           const double ri = atom->radius[i], rj = atom->radius[j];
           const BridgeParams &bp = params[itype][jtype];
           bool outside = false;
-          liq[SLOT_FORCE_CONTACT] = capillary_force(bp, itype, jtype, 0.0, vbridge, ri, rj, outside);
+          liq[SLOT_FORCE_CONTACT] =
+              capillary_force(bp, itype, jtype, 0.0, vbridge, ri, rj, outside);
           liq[SLOT_RUPTURE] = rupture_distance(bp, itype, jtype, vbridge, ri, rj);
           liq[SLOT_OUTSIDE] = outside ? 1.0 : 0.0;
         }
@@ -903,7 +920,8 @@ double PairGranularLiquid::cap_contribution(int i, const double *n_world, double
 
 double PairGranularLiquid::take_cap(int i, const double *n_world, double cos_alpha)
 {
-  double *liq = AtomVecSphereLiquid::require(lmp, "pair granular/liquid")->get_liquid()[i];
+  if (!avec_liquid) avec_liquid = AtomVecSphereLiquid::require(lmp, "pair granular/liquid");
+  double *liq = avec_liquid->get_liquid()[i];
   if (!uses_lattice(atom->type[i])) {
     const double fraction = 0.5 * (1.0 - cos_alpha);
     double taken = 0.0;
@@ -927,7 +945,8 @@ double PairGranularLiquid::take_cap(int i, const double *n_world, double cos_alp
 void PairGranularLiquid::deposit(int i, const double *n_world, double volume, double theta)
 {
   if (!(volume > 0.0)) return;
-  double *liq = AtomVecSphereLiquid::require(lmp, "pair granular/liquid")->get_liquid()[i];
+  if (!avec_liquid) avec_liquid = AtomVecSphereLiquid::require(lmp, "pair granular/liquid");
+  double *liq = avec_liquid->get_liquid()[i];
   if (!uses_lattice(atom->type[i]) || !(theta > 0.0)) {
     GL::spread_uniformly(volume, npoints, liq);
     return;

@@ -16,10 +16,10 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #ifndef LMP_PAIR_GRANULAR_LIQUID_H
 #define LMP_PAIR_GRANULAR_LIQUID_H
 
+#include "atom.h"
 #include "granular_liquid_events.h"
 #include "granular_liquid_settings.h"
 #include "liquid_holder.h"
-#include "atom.h"
 #include "pair_granular.h"
 
 #include <memory>
@@ -28,7 +28,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 namespace GranularLiquid {
 class FibonacciLattice;
 class BridgeTable;
-}
+}    // namespace GranularLiquid
 
 namespace LAMMPS_NS {
 
@@ -75,12 +75,13 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   enum { SLOT_LO, SLOT_HI, SLOT_FORCE_CONTACT, SLOT_RUPTURE, SLOT_OUTSIDE, LIQUID_SLOTS };
 
   BridgeParams **params;
-  int *wetting;                 // per type: film or lattice
-  int granular_history;         // history values of the dry contact model (before ours)
-  int npoints;                  // lattice points per particle
+  int *wetting;            // per type: film or lattice
+  int granular_history;    // history values of the dry contact model (before ours)
+  int npoints;             // lattice points per particle
+  class AtomVecSphereLiquid *avec_liquid;    // set at init: the events use it often
   std::unique_ptr<GranularLiquid::FibonacciLattice> lattice;
-  double *max_liquid_type;      // largest liquid on one particle, per type, at init
-  char *id_guard;               // internal fix that keeps write_restart from losing bridges
+  double *max_liquid_type;    // largest liquid on one particle, per type, at init
+  char *id_guard;             // internal fix that keeps write_restart from losing bridges
 
   // counters: since the pair style was defined (global, identical on all ranks)
   double nformed, nruptured, nclipped;
@@ -90,7 +91,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   std::vector<int> scratch_indices;
   std::vector<double> scratch_weights;
   EventGather events;
-  double *attribution;          // per-atom scratch for attribute_liquid()
+  double *attribution;    // per-atom scratch for attribute_liquid()
   int nmax_attribution;
 
   void allocate_liquid();

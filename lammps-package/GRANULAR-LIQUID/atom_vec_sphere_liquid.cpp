@@ -74,16 +74,18 @@ AtomVecSphereLiquid::~AtomVecSphereLiquid()
 void AtomVecSphereLiquid::process_args(int narg, char **arg)
 {
   if (narg != 1)
-    error->all(FLERR, "atom_style sphere/liquid needs exactly one argument, the number of "
-                      "lattice points N' (an odd integer in [1, {}]), got {} arguments",
+    error->all(FLERR,
+               "atom_style sphere/liquid needs exactly one argument, the number of "
+               "lattice points N' (an odd integer in [1, {}]), got {} arguments",
                MAX_LATTICE_POINTS, narg);
 
   const std::string word = arg[0];
   const bool is_int = utils::is_integer(word);
   const long value = is_int ? std::strtol(arg[0], nullptr, 10) : 0;
   if (!is_int || value < 1 || value > MAX_LATTICE_POINTS || value % 2 == 0)
-    error->all(FLERR, "atom_style sphere/liquid: number of lattice points N' must be an odd "
-                      "integer in [1, {}] (1 = film model), got '{}'",
+    error->all(FLERR,
+               "atom_style sphere/liquid: number of lattice points N' must be an odd "
+               "integer in [1, {}] (1 = film model), got '{}'",
                MAX_LATTICE_POINTS, word);
   npoints = static_cast<int>(value);
 
@@ -91,9 +93,10 @@ void AtomVecSphereLiquid::process_args(int narg, char **arg)
   if (cmd && strcmp(cmd, "read_restart") == 0) {
     auto it = requested_npoints.find(atom);
     if (it != requested_npoints.end() && it->second != npoints)
-      error->all(FLERR, "read_restart: the restart file has atom_style sphere/liquid {} but "
-                        "the input asked for atom_style sphere/liquid {}; the lattice size "
-                        "of a restart cannot be changed",
+      error->all(FLERR,
+                 "read_restart: the restart file has atom_style sphere/liquid {} but "
+                 "the input asked for atom_style sphere/liquid {}; the lattice size "
+                 "of a restart cannot be changed",
                  npoints, it->second);
   }
   requested_npoints[atom] = npoints;

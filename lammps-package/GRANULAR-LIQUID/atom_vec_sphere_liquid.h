@@ -40,9 +40,9 @@ class AtomVecSphereLiquid : public AtomVecSphere {
   static AtomVecSphereLiquid *require(class LAMMPS *, const std::string &who);
 
  protected:
-  int npoints;         // lattice points per particle, N'
-  double **liquid;     // liquid volume on each body-frame lattice point
-  double **quat;       // body -> world orientation (w, x, y, z)
+  int npoints;        // lattice points per particle, N'
+  double **liquid;    // liquid volume on each body-frame lattice point
+  double **quat;      // body -> world orientation (w, x, y, z)
 };
 
 }    // namespace LAMMPS_NS

@@ -27,8 +27,8 @@ enum { VOLUME, LOADING, NWET, WETFRAC, NSUMMARY };
 /* ---------------------------------------------------------------------- */
 
 ComputeLiquidAtom::ComputeLiquidAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), per_point(0), density(-1.0),
-    threshold(DEFAULT_THRESHOLD), values(nullptr)
+    Compute(lmp, narg, arg), nmax(0), per_point(0), density(-1.0), threshold(DEFAULT_THRESHOLD),
+    values(nullptr)
 {
   auto *avec = AtomVecSphereLiquid::require(lmp, "compute liquid/atom");
 
@@ -57,8 +57,9 @@ ComputeLiquidAtom::ComputeLiquidAtom(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (!per_point && density <= 0.0)
-    error->all(FLERR, "compute liquid/atom needs keyword density (the liquid density, for the "
-                      "loading X_w = liquid mass / particle mass)");
+    error->all(FLERR,
+               "compute liquid/atom needs keyword density (the liquid density, for the "
+               "loading X_w = liquid mass / particle mass)");
 
   peratom_flag = 1;
   size_peratom_cols = per_point ? avec->get_npoints() : NSUMMARY;

@@ -30,9 +30,9 @@ class ComputeLiquidAtom : public Compute {
 
  private:
   int nmax;
-  int per_point;            // 1 = one column per lattice point, 0 = summary columns
-  double density;           // liquid density, for the loading X_w
-  double threshold;         // a point is wetted if it holds more than threshold * V_particle
+  int per_point;       // 1 = one column per lattice point, 0 = summary columns
+  double density;      // liquid density, for the loading X_w
+  double threshold;    // a point is wetted if it holds more than threshold * V_particle
   double **values;
 };
 

@@ -11,12 +11,12 @@
 
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
-#include "liquid_sum.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
 #include "liquid_holder.h"
+#include "liquid_sum.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"

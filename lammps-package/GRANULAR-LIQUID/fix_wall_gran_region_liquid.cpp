@@ -42,9 +42,8 @@ static constexpr double SEARCH_FACTOR = 2.0;    // contact search: radius + 2 S_
 /* ---------------------------------------------------------------------- */
 
 FixWallGranRegionLiquid::FixWallGranRegionLiquid(LAMMPS *lmp, int narg, char **arg) :
-    FixWallGranRegion(lmp,
-                      WallLiquidBridges::liquid_start(lmp, "wall/gran/region/liquid", narg, arg),
-                      arg),
+    FixWallGranRegion(
+        lmp, WallLiquidBridges::liquid_start(lmp, "wall/gran/region/liquid", narg, arg), arg),
     nclipped(0.0)
 {
   const int iliquid = WallLiquidBridges::liquid_start(lmp, "wall/gran/region/liquid", narg, arg);
@@ -106,8 +105,8 @@ int FixWallGranRegionLiquid::find_contacts(int i, bool find_events)
     for (int m = 0; m < ncontact[i]; m++) {
       const double volume = history_many[i][m][dry_history + WallLiquidBridges::SLOT_VOLUME];
       if (volume > 0.0)
-        search = std::max(search, radius + SEARCH_FACTOR *
-                                           liquid.rupture_distance(volume, radius, type));
+        search = std::max(search,
+                          radius + SEARCH_FACTOR * liquid.rupture_distance(volume, radius, type));
     }
   }
   int nc = 0;
@@ -163,8 +162,7 @@ int FixWallGranRegionLiquid::find_contacts(int i, bool find_events)
     const double volume = liq[WallLiquidBridges::SLOT_VOLUME];
     if (gap < 0.0 && liq[WallLiquidBridges::SLOT_TOUCH] == 0.0 && volume <= 0.0) {
       liquid.add_formation(tag, contact_slot[ic], n);
-    } else if (gap >= 0.0 && volume > 0.0 &&
-               gap >= liquid.rupture_distance(volume, radius, type)) {
+    } else if (gap >= 0.0 && volume > 0.0 && gap >= liquid.rupture_distance(volume, radius, type)) {
       liquid.add_rupture(tag, c.iwall, volume, n);
       for (int k = 0; k < size_history; k++) history[k] = 0.0;
     }
@@ -180,7 +178,8 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
   model->history_update = history_update;
 
   if (neighbor->ago == 0 && fix_rigid)
-    WallLiquidBridges::update_rigid_masses(lmp, fix_rigid, mass_rigid, nmax, "wall/gran/region/liquid:mass_rigid");
+    WallLiquidBridges::update_rigid_masses(lmp, fix_rigid, mass_rigid, nmax,
+                                           "wall/gran/region/liquid:mass_rigid");
 
   // current motion of the region; set_velocity() also moves prev to this step: once per step
   const int regiondynamic = region->dynamic_check();
@@ -206,7 +205,9 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
   if (liquid.wet() && history_update) {
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) find_contacts(i, true);
-    liquid.process(lmp, [this](int i, int slot) { return history_many[i][slot] + dry_history; });
+    liquid.process(lmp, [this](int i, int slot) {
+      return history_many[i][slot] + dry_history;
+    });
   }
 
   model->calculate_svector = 0;

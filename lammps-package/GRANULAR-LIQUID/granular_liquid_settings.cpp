@@ -83,10 +83,9 @@ GL::BridgeLawOptions LiquidBridgeSettings::law_options() const
 
 bool LiquidBridgeSettings::same_law(const LiquidBridgeSettings &o) const
 {
-  return wet == o.wet && force_law == o.force_law &&
-      mikami_coefficients == o.mikami_coefficients && angle_combination == o.angle_combination &&
-      rupture_law == o.rupture_law && transfer_rule == o.transfer_rule &&
-      surface_tension == o.surface_tension;
+  return wet == o.wet && force_law == o.force_law && mikami_coefficients == o.mikami_coefficients &&
+      angle_combination == o.angle_combination && rupture_law == o.rupture_law &&
+      transfer_rule == o.transfer_rule && surface_tension == o.surface_tension;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -150,8 +149,8 @@ int LAMMPS_NS::parse_liquid_settings(LAMMPS *lmp, const std::string &who, int na
       const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (kw == "surface_tension") {
         if (!(value >= 0.0) || !std::isfinite(value))
-          error->all(FLERR, iarg + 1, "{}: surface_tension must be >= 0, got {}",
-                     who + " liquid", arg[iarg + 1]);
+          error->all(FLERR, iarg + 1, "{}: surface_tension must be >= 0, got {}", who + " liquid",
+                     arg[iarg + 1]);
         bp.surface_tension = value;
       } else {
         if (!(value > 0.0))

@@ -58,8 +58,8 @@ const char *GranularLiquid::table_status_name(TableStatus status)
 
 BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max,
                          double gamma, int nvolumes, int nseparations) :
-    yl(bridge), nvol(nvolumes), nsep(nseparations), build_time(0.0), mismatch(0.0),
-    branch_end_count(0)
+    yl(bridge),
+    nvol(nvolumes), nsep(nseparations), build_time(0.0), mismatch(0.0), branch_end_count(0)
 {
   if (!(volume_min > 0.0) || !std::isfinite(volume_min))
     throw std::invalid_argument("bridge table volume_min must be finite and > 0, got " +
@@ -98,8 +98,8 @@ BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, do
 
   for (int k = 0; k < nvol; ++k) {
     const double v = (k == nvol - 1) ? vmax_reduced : std::exp(log_vmin + k * dlog_v);
-    const YoungLaplaceRupture rup = yl.solve_branch_reduced(v, nsep, fractions.data(),
-                                                            states.data());
+    const YoungLaplaceRupture rup =
+        yl.solve_branch_reduced(v, nsep, fractions.data(), states.data());
     if (rup.status != BridgeStatus::OK) {
       std::ostringstream msg;
       msg << "bridge table: the Young-Laplace solver found no "
@@ -133,8 +133,7 @@ double BridgeTable::interpolate_volume(const std::vector<double> &column, double
   int i0;
   double w[4];
   cubic_weights(t, nvol, i0, w);
-  return w[0] * column[i0] + w[1] * column[i0 + 1] + w[2] * column[i0 + 2] +
-      w[3] * column[i0 + 3];
+  return w[0] * column[i0] + w[1] * column[i0 + 1] + w[2] * column[i0 + 2] + w[3] * column[i0 + 3];
 }
 
 TableStatus BridgeTable::rupture_distance_reduced(double volume, double &separation_out) const

@@ -45,9 +45,8 @@ class BridgeTable {
   // volumes in the cube of the radii's length unit, gamma in force / length;
   // throws std::invalid_argument on bad ranges and std::runtime_error if the exact solver
   // fails at a node (the message names the volume)
-  BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max,
-              double gamma, int nvolumes = DEFAULT_VOLUMES,
-              int nseparations = DEFAULT_SEPARATIONS);
+  BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max, double gamma,
+              int nvolumes = DEFAULT_VOLUMES, int nseparations = DEFAULT_SEPARATIONS);
 
   // dimensional run-time lookups
   TableStatus force(double volume, double separation, double &force_out) const;
@@ -78,9 +77,9 @@ class BridgeTable {
   double length, length3, force_unit;    // Ri, Ri^3, pi Ri gamma
   double build_time, mismatch;
   int branch_end_count;
-  std::vector<double> log_force;     // [ivol * nsep + iw]
-  std::vector<double> log_rupture;   // [ivol]
-  std::vector<double> fraction;      // [ivol]
+  std::vector<double> log_force;      // [ivol * nsep + iw]
+  std::vector<double> log_rupture;    // [ivol]
+  std::vector<double> fraction;       // [ivol]
 
   double interpolate_volume(const std::vector<double> &column, double t) const;
   // S_c at grid coordinate t = (ln V - ln Vmin) / d ln V

@@ -21,8 +21,7 @@ FibonacciLattice::FibonacciLattice(int npoints_in) : npoints(npoints_in), nhalf(
 {
   if (npoints < 1 || npoints > MAX_POINTS || npoints % 2 == 0)
     throw std::invalid_argument("Fibonacci lattice size must be an odd number in [1, " +
-                                std::to_string(MAX_POINTS) + "], got " +
-                                std::to_string(npoints));
+                                std::to_string(MAX_POINTS) + "], got " + std::to_string(npoints));
   nhalf = (npoints - 1) / 2;
   xyz.resize(3 * static_cast<size_t>(npoints));
   for (int k = -nhalf; k <= nhalf; ++k) {

@@ -39,7 +39,7 @@ constexpr double MAX_NECK_RADIUS = 3.0;
 
 struct Params {
   bool plane;
-  double r;       // Rj / Ri
+  double r;    // Rj / Ri
   double thi, thj;
   // contact-function roots to pass over before the contact on body i / j (0 or 1): beyond a
   // tangency of the contact condition the constant-volume branch continues on the second root
@@ -70,8 +70,8 @@ void dormand_prince_step(const double *z, const double *k1, double h, double kap
   static constexpr double A21 = 1.0 / 5.0;
   static constexpr double A31 = 3.0 / 40.0, A32 = 9.0 / 40.0;
   static constexpr double A41 = 44.0 / 45.0, A42 = -56.0 / 15.0, A43 = 32.0 / 9.0;
-  static constexpr double A51 = 19372.0 / 6561.0, A52 = -25360.0 / 2187.0,
-                          A53 = 64448.0 / 6561.0, A54 = -212.0 / 729.0;
+  static constexpr double A51 = 19372.0 / 6561.0, A52 = -25360.0 / 2187.0, A53 = 64448.0 / 6561.0,
+                          A54 = -212.0 / 729.0;
   static constexpr double A61 = 9017.0 / 3168.0, A62 = -355.0 / 33.0, A63 = 46732.0 / 5247.0,
                           A64 = 49.0 / 176.0, A65 = -5103.0 / 18656.0;
   static constexpr double B1 = 35.0 / 384.0, B3 = 500.0 / 1113.0, B4 = 125.0 / 192.0,
@@ -132,9 +132,9 @@ struct Contact {
   int body;
   double g_neck;    // contact function at the neck, sets which sign change is searched for
   bool found;
-  double sigma;     // arc length from the neck
+  double sigma;    // arc length from the neck
   double z[4];
-  int skip = 0;     // roots still to pass over
+  int skip = 0;    // roots still to pass over
 };
 
 // integrate from the neck (x = 0, y = yn, psi = 0) in direction dir until every contact in
@@ -457,8 +457,7 @@ bool ConstantVolumeBranch::at_neck(double yn, Shot &shot)
     const double lo = std::min(qa, qb), hi = std::max(qa, qb);
     // closing in on the edge where shots fail, with the volume still off: no root here
     // (near the edge V(q) has a square-root behaviour, so 1e-7 in q is ~3e-4 in V)
-    if (va != vb && hi - lo < 1e-7 * (1.0 + std::fabs(qa)) &&
-        std::fabs(va ? fa : fb) > 1e-2)
+    if (va != vb && hi - lo < 1e-7 * (1.0 + std::fabs(qa)) && std::fabs(va ? fa : fb) > 1e-2)
       return false;
     const double q_resolution = (va && vb) ? 1e-14 : 1e-10;
     if (hi - lo < q_resolution * (1.0 + std::fabs(qa))) {
@@ -934,7 +933,8 @@ const char *GranularLiquid::bridge_status_name(BridgeStatus status)
 
 YoungLaplaceBridge::YoungLaplaceBridge(double radius_i, double radius_j, double theta_i,
                                        double theta_j) :
-    plane(false), radius(radius_i), ratio_j(0.0), angle_i(theta_i), angle_j(theta_j)
+    plane(false),
+    radius(radius_i), ratio_j(0.0), angle_i(theta_i), angle_j(theta_j)
 {
   check_radius("radius_i", radius_i);
   check_radius("radius_j", radius_j);
@@ -945,7 +945,8 @@ YoungLaplaceBridge::YoungLaplaceBridge(double radius_i, double radius_j, double 
 
 YoungLaplaceBridge::YoungLaplaceBridge(bool plane_in, double radius_in, double ratio_in,
                                        double theta_i, double theta_j) :
-    plane(plane_in), radius(radius_in), ratio_j(ratio_in), angle_i(theta_i), angle_j(theta_j)
+    plane(plane_in),
+    radius(radius_in), ratio_j(ratio_in), angle_i(theta_i), angle_j(theta_j)
 {
 }
 
@@ -1031,8 +1032,9 @@ YoungLaplaceRupture YoungLaplaceBridge::solve_branch_reduced(double volume, int 
   // walk from rupture towards contact so that each search starts from the previous neck
   std::vector<int> order(npoints);
   for (int k = 0; k < npoints; ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [fractions](int a, int b) { return fractions[a] > fractions[b]; });
+  std::stable_sort(order.begin(), order.end(), [fractions](int a, int b) {
+    return fractions[a] > fractions[b];
+  });
   double yn_done_first = 0.0, yn_done_second = 0.0;
   for (const int k : order) {
     const double f = fractions[k];

@@ -41,12 +41,12 @@ struct YoungLaplaceState {
 // rupture point of a bridge of given volume: the largest gap with a stable solution
 struct YoungLaplaceRupture {
   BridgeStatus status = BridgeStatus::NO_SOLUTION;    // OK or NO_SOLUTION
-  double separation = 0.0;                             // S_c / Ri
+  double separation = 0.0;                            // S_c / Ri
   // true if S(yn) was still rising where the neck-parameterised branch ends (the contact
   // line reaches a tangency, seen for sphere-plane bridges with theta >= ~40 deg): S_c is
   // then a lower bound of the true rupture distance (about 2e-4 relative in the tests)
   bool at_branch_end = false;
-  YoungLaplaceState state;                             // the profile at S = S_c
+  YoungLaplaceState state;    // the profile at S = S_c
 };
 
 class YoungLaplaceBridge {

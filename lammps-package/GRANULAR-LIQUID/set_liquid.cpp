@@ -42,7 +42,8 @@ void SetLiquid::command(int narg, char **arg)
   const int npoints = avec->get_npoints();
 
   const int igroup = group->find(arg[0]);
-  if (igroup < 0) error->all(FLERR, Error::ARGZERO, "set_liquid: could not find group ID {}", arg[0]);
+  if (igroup < 0)
+    error->all(FLERR, Error::ARGZERO, "set_liquid: could not find group ID {}", arg[0]);
   const int groupbit = group->bitmask[igroup];
 
   int amount_style;
@@ -56,8 +57,10 @@ void SetLiquid::command(int narg, char **arg)
     amount_style = MASS_FRACTION;
     amount = utils::numeric(FLERR, arg[2], false, lmp);
     if (amount < 0.0)
-      error->all(FLERR, 2, "set_liquid: mass fraction (liquid mass / particle mass) must be >= 0, "
-                 "got {}", arg[2]);
+      error->all(FLERR, 2,
+                 "set_liquid: mass fraction (liquid mass / particle mass) must be >= 0, "
+                 "got {}",
+                 arg[2]);
   } else {
     error->all(FLERR, 1, "set_liquid: unknown style {}: expected volume or mass_fraction", arg[1]);
   }
@@ -96,16 +99,17 @@ void SetLiquid::command(int narg, char **arg)
       if (iarg + 5 > narg) utils::missing_cmd_args(FLERR, "set_liquid cap", error);
       for (int d = 0; d < 3; ++d) cap_dir[d] = utils::numeric(FLERR, arg[iarg + 1 + d], false, lmp);
       cap_angle = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      const double len = std::sqrt(cap_dir[0] * cap_dir[0] + cap_dir[1] * cap_dir[1] +
-                                   cap_dir[2] * cap_dir[2]);
+      const double len =
+          std::sqrt(cap_dir[0] * cap_dir[0] + cap_dir[1] * cap_dir[1] + cap_dir[2] * cap_dir[2]);
       if (len == 0.0)
         error->all(FLERR, iarg + 1, "set_liquid: cap direction must not be the zero vector");
       for (double &c : cap_dir) c /= len;
       if (cap_angle <= 0.0 || cap_angle > 180.0)
-        error->all(FLERR, iarg + 4, "set_liquid: cap half angle must be in (0, 180] degrees, got {}",
-                   arg[iarg + 4]);
+        error->all(FLERR, iarg + 4,
+                   "set_liquid: cap half angle must be in (0, 180] degrees, got {}", arg[iarg + 4]);
       if (npoints == 1)
-        error->all(FLERR, iarg, "set_liquid: keyword cap needs a lattice (atom_style "
+        error->all(FLERR, iarg,
+                   "set_liquid: keyword cap needs a lattice (atom_style "
                    "sphere/liquid N with N > 1); N = 1 is the film model");
       use_cap = true;
       iarg += 5;

@@ -4,7 +4,7 @@
 # Idempotent: a second run does nothing that is already done.
 set -euo pipefail
 
-PACKAGES=(build-essential cmake ninja-build ccache git pkg-config
+PACKAGES=(build-essential cmake ninja-build ccache git pkg-config clang-format
   libopenmpi-dev openmpi-bin libfftw3-dev libpng-dev libjpeg-dev zlib1g-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-venv dpkg-dev)

@@ -3,6 +3,7 @@
 #   lammps/ : command-level tests on LAMMPS's LAMMPSTest fixture, linked to liblammps
 #   python/ : tests that drive LAMMPS through its Python module or run lmp under mpirun
 #   hook/   : the two ways of building the package into LAMMPS
+#   style/  : the sources follow LAMMPS' clang-format style
 #   bench/  : a smoke run of the benchmark harness (no timing is asserted)
 find_package(GTest REQUIRED)
 
@@ -26,4 +27,8 @@ if(GRANLIQ_WITH_LAMMPS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hook/check_source_dir.sh ${PROJECT_SOURCE_DIR}
                    ${GRANLIQ_LAMMPS_DIR})
   set_tests_properties(hook_configure superbuild_source_dir PROPERTIES LABELS "build")
+  add_test(NAME code_style
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh ${GRANLIQ_LAMMPS_DIR}
+                   ${PROJECT_SOURCE_DIR}/lammps-package/GRANULAR-LIQUID)
+  set_tests_properties(code_style PROPERTIES LABELS "style")
 endif()

@@ -263,6 +263,8 @@ def parse_log(path):
             break
     if len(thermo) >= 2:
         first, final = thermo[0], thermo[-1]
+        if "c_ncontact" in final:
+            result["contacts"] = 0.5 * final["c_ncontact"]
         if "c_pb[1]" in final:
             result["bridges"] = final["c_pb[1]"]
             result["formed"] = final["c_pb[3]"] - first["c_pb[3]"]
@@ -423,7 +425,7 @@ def build_results(cases, jobs, samples, reps, args, lmp, elapsed):
                  "runs": runs}
         if "bytes_per_particle" in runs[0]:
             entry["bytes_per_particle"] = statistics.median(r["bytes_per_particle"] for r in runs)
-        for key in ("bridges", "formed", "ruptured"):
+        for key in ("contacts", "bridges", "formed", "ruptured"):
             if key in runs[-1]:
                 entry[key] = statistics.median(r[key] for r in runs)
         configs.append(entry)
@@ -514,21 +516,22 @@ def markdown(results):
                                                   m["elapsed_s"]), "",
              "| case | variant | N' | ranks | atoms | steps | loop time [s] | "
              "us / particle-step | Pair % | Neigh % | Comm % | Modify % | memory [kB / particle] "
-             "| bridges | events |",
-             "|---|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+             "| contacts | bridges | events |",
+             "|---|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for c in results["configs"]:
         lt, us = c["loop_time"], c["us_per_particle_step"]
         total = sum(c["breakdown"].values()) or 1.0
         pct = lambda s: 100.0 * c["breakdown"].get(s, 0.0) / total
         mem = "%.2f" % (c["bytes_per_particle"] / 1e3) if "bytes_per_particle" in c else "-"
         br = "%.0f" % c["bridges"] if "bridges" in c else "-"
+        nc = "%.0f" % c["contacts"] if "contacts" in c else "-"
         ev = "%.0f" % (c["formed"] + c["ruptured"]) if "formed" in c else "-"
         lines.append("| %s | %s | %d | %d | %d | %d | %.3f [%.3f - %.3f] | %.3f [%.3f - %.3f] | "
-                     "%.0f | %.0f | %.0f | %.0f | %s | %s | %s |" % (
+                     "%.0f | %.0f | %.0f | %.0f | %s | %s | %s | %s |" % (
                          c["case"], c["variant"], c["npoints"], c["nprocs"], c["atoms"],
                          c["steps"], lt["median"], lt["min"], lt["max"], us["median"], us["min"],
                          us["max"], pct("Pair"), pct("Neigh"), pct("Comm"), pct("Modify"), mem,
-                         br, ev))
+                         nc, br, ev))
     lines += ["", "| ratio | measured (ratio of medians) | paired per repetition [min - max] "
               "| target | met |", "|---|---:|---|---:|---|"]
     for r in results["ratios"]:
@@ -536,7 +539,9 @@ def markdown(results):
         lines.append("| %s | %.3f | %.3f [%.3f - %.3f] | %s %.2f | %s |" % (
             r["label"], r["value"], r["paired"]["median"], r["paired"]["min"], r["paired"]["max"],
             op, r["target"], "yes" if r["met"] else "**no**"))
-    lines += ["", "events = bridges formed + ruptured during the timed steps; memory = LAMMPS' "
+    lines += ["", "contacts = touching pairs at the end of the timed steps (capillary forces pull "
+              "wet beds into more contacts, each costing the dry law); "
+              "events = bridges formed + ruptured during the timed steps; memory = LAMMPS' "
               "'Per MPI rank memory allocation' (avg) x ranks / atoms (LAMMPS allocates per-atom "
               "arrays in chunks of 16384 atoms + ghosts, so a small system shows the chunk: the "
               "liquid adds 8 N' bytes per atom slot). Load: 1-minute load "

@@ -15,6 +15,9 @@
 #define LMP_GRANULAR_LIQUID_EVENTS_H
 
 #include <mpi.h>
+
+#include <algorithm>
+#include <numeric>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -24,6 +27,19 @@ class EventGather {
   // all = the records of every rank, in rank order (collective; no MPI call on one rank)
   void gather(MPI_Comm world, int nprocs, const std::vector<double> &local,
               std::vector<double> &all);
+
+  // indices of the records of all (event_size numbers each), sorted by key(index): every rank
+  // applies the events in the same order, whatever rank found them
+  template <class Key>
+  static std::vector<int> sorted_order(const std::vector<double> &all, int event_size, Key key)
+  {
+    std::vector<int> order(all.size() / event_size);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&key](int a, int b) {
+      return key(a) < key(b);
+    });
+    return order;
+  }
 
  private:
   std::vector<int> recvcounts, displs;

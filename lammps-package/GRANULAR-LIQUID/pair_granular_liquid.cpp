@@ -799,15 +799,10 @@ void PairGranularLiquid::process_events()
   const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
   if (nevents == 0) return;
 
-  std::vector<int> order(nevents);
-  std::iota(order.begin(), order.end(), 0);
-  auto key = [this](int e) {
+  const std::vector<int> order = EventGather::sorted_order(events_all, EVENT_SIZE, [this](int e) {
     const double *rec = &events_all[EVENT_SIZE * e];
     const int kind = (rec[0] == FORMATION) ? 1 : 0;
     return std::make_tuple(kind, (tagint) rec[1], (tagint) rec[2]);
-  };
-  std::sort(order.begin(), order.end(), [&key](int a, int b) {
-    return key(a) < key(b);
   });
 
   const int nlocal = atom->nlocal;

@@ -398,14 +398,9 @@ void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, i
   const int nevents = static_cast<int>(events_all.size()) / EVENT_SIZE;
   if (nevents == 0) return;
 
-  std::vector<int> order(nevents);
-  std::iota(order.begin(), order.end(), 0);
-  auto key = [this](int e) {
+  std::vector<int> order = EventGather::sorted_order(events_all, EVENT_SIZE, [this](int e) {
     const double *rec = &events_all[EVENT_SIZE * e];
     return std::make_tuple(rec[0], (tagint) rec[1], (int) rec[2]);
-  };
-  std::sort(order.begin(), order.end(), [&key](int a, int b) {
-    return key(a) < key(b);
   });
 
   Atom *atom = lmp->atom;
@@ -441,15 +436,9 @@ void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, i
   // the wall re-wets in proportion to what the particle gives: share S of the bridge comes
   // from the reservoir, as long as it lasts (the bridge splits the same way at rupture)
   events.gather(lmp->world, lmp->comm->nprocs, replies_local, replies_all);
-  const int nreplies = static_cast<int>(replies_all.size()) / REPLY_SIZE;
-  order.resize(nreplies);
-  std::iota(order.begin(), order.end(), 0);
-  auto reply_key = [this](int r) {
+  order = EventGather::sorted_order(replies_all, REPLY_SIZE, [this](int r) {
     const double *rep = &replies_all[REPLY_SIZE * r];
     return std::make_pair((tagint) rep[0], (int) rep[1]);
-  };
-  std::sort(order.begin(), order.end(), [&reply_key](int a, int b) {
-    return reply_key(a) < reply_key(b);
   });
   for (int r : order) {
     const double *rep = &replies_all[REPLY_SIZE * r];

@@ -71,6 +71,22 @@ class DrumExample(unittest.TestCase):
         self.assertGreater(max(row["c_bridges[1]"] for row in rows), 0)
         self.assertGreater(max(row["f_wall[1]"] for row in rows), 0)
 
+    def test_compare_drum_reads_the_runs(self):
+        """compare_drum.py (the validation's comparisons) draws two runs and prints a_j at
+        the end of the rotation as the history holds it; a label may contain '='."""
+        result = subprocess.run(
+            ["/usr/bin/python3", os.path.join(DRUM, "compare_drum.py"), "compare.png",
+             "--tfill", "0.01", "a=b=drum.history.txt", "second=drum.history.txt"],
+            cwd=self.dir, check=True, timeout=300, capture_output=True, text=True)
+        self.assert_png("compare.png")
+        rows = read_history(os.path.join(self.dir, "drum.history.txt"))
+        printed = [line for line in result.stdout.splitlines() if "a_j [%]" in line]
+        self.assertEqual(len(printed), 2)
+        self.assertTrue(printed[0].startswith("a=b "))
+        last_a_j = float(printed[0].split()[-1])
+        self.assertAlmostEqual(last_a_j, 100 * rows[-1]["v_a_j"], delta=1e-3 * last_a_j + 1e-9)
+        self.assertIn("budget drift", result.stdout)
+
 
 if __name__ == "__main__":
     unittest.main()

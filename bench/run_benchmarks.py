@@ -402,13 +402,32 @@ def main(argv=None):
         handle.write(md)
     print(md)
     if not args.no_plot:
-        try:
-            plot(results, out + ".png")
-        except ImportError as exc:  # matplotlib missing: the JSON and table are the results
-            print("no plot: %s" % exc)
+        plot_or_delegate(results, out)
     print("wrote %s.json, %s.md%s (%.0f s)" % (out, out, "" if args.no_plot else ", .png",
                                                 time.time() - t_start))
     return 0
+
+
+SYSTEM_PYTHON = "/usr/bin/python3"
+
+
+def plot_or_delegate(results, out):
+    """Draws OUT.png; without matplotlib in this interpreter, Debian's python3 (which has it
+    from python3-matplotlib) redraws it from OUT.json. The JSON and table are the results
+    either way."""
+    try:
+        plot(results, out + ".png")
+        return
+    except ImportError as exc:
+        reason = str(exc)
+    if os.path.exists(SYSTEM_PYTHON) and os.path.realpath(sys.executable) != os.path.realpath(
+            SYSTEM_PYTHON):
+        done = subprocess.run([SYSTEM_PYTHON, os.path.abspath(__file__), "--from-json",
+                               out + ".json", "--out", out], capture_output=True, text=True)
+        if done.returncode == 0:
+            return
+        reason += "; %s: %s" % (SYSTEM_PYTHON, done.stderr.strip().splitlines()[-1:])
+    print("no plot: %s" % reason)
 
 
 def build_results(cases, jobs, samples, reps, args, lmp, elapsed):

@@ -47,6 +47,19 @@ def read_thermo(logfile):
     return rows
 
 
+def read_ave_time(path):
+    """Rows of a fix ave/time file (scalar mode) as dicts keyed by the column names of its
+    "# TimeStep ..." header line."""
+    columns, rows = None, []
+    with open(path) as handle:
+        for line in handle:
+            if line.startswith("# TimeStep"):
+                columns = line[2:].split()
+            elif line.strip() and not line.startswith("#"):
+                rows.append(dict(zip(columns, map(float, line.split()))))
+    return rows
+
+
 def read_dump(path, as_text=False):
     """Rows of the last snapshot of a dump keyed by atom ID (first column): the words as
     written (as_text) or as floats."""

@@ -7,23 +7,12 @@ import subprocess
 import tempfile
 import unittest
 
-from granliq_testing import run_lammps
+from granliq_testing import read_ave_time, run_lammps
 
 SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR",
                         os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 DRUM = os.path.join(SOURCE, "examples", "drum")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-
-
-def read_history(path):
-    columns, rows = None, []
-    with open(path) as handle:
-        for line in handle:
-            if line.startswith("# TimeStep"):
-                columns = line[2:].split()
-            elif line.strip() and not line.startswith("#"):
-                rows.append(dict(zip(columns, map(float, line.split()))))
-    return rows
 
 
 class DrumExample(unittest.TestCase):
@@ -59,7 +48,7 @@ class DrumExample(unittest.TestCase):
             self.assert_png(name)
 
     def test_liquid_budget_is_conserved(self):
-        rows = read_history(os.path.join(self.dir, "drum.history.txt"))
+        rows = read_ave_time(os.path.join(self.dir, "drum.history.txt"))
         self.assertGreater(len(rows), 5)
         initial = rows[0]["v_liqsum"]
         # 1000 filler beads with 5 wt.% water: 0.125 V_p each
@@ -79,7 +68,7 @@ class DrumExample(unittest.TestCase):
              "--tfill", "0.01", "a=b=drum.history.txt", "second=drum.history.txt"],
             cwd=self.dir, check=True, timeout=300, capture_output=True, text=True)
         self.assert_png("compare.png")
-        rows = read_history(os.path.join(self.dir, "drum.history.txt"))
+        rows = read_ave_time(os.path.join(self.dir, "drum.history.txt"))
         printed = [line for line in result.stdout.splitlines() if "a_j [%]" in line]
         self.assertEqual(len(printed), 2)
         self.assertTrue(printed[0].startswith("a=b "))

@@ -8,7 +8,7 @@ import subprocess
 import tempfile
 import unittest
 
-from granliq_testing import read_thermo, run_lammps
+from granliq_testing import read_ave_time, read_thermo, run_lammps
 
 SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR",
                         os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -16,17 +16,6 @@ MIXER = os.path.join(SOURCE, "examples", "vertical-mixer")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 # 2000 filler beads, r = 0.92 mm, 5 wt.% water of density 1000 on glass of density 2500
 FILLER_WATER = 2000 * 0.05 * 2500.0 / 1000.0 * 4.0 / 3.0 * math.pi * 0.00092 ** 3
-
-
-def read_ave_time(path):
-    columns, rows = None, []
-    with open(path) as handle:
-        for line in handle:
-            if line.startswith("# TimeStep"):
-                columns = line[2:].split()
-            elif line.strip() and not line.startswith("#"):
-                rows.append(dict(zip(columns, map(float, line.split()))))
-    return rows
 
 
 class MixerExample(unittest.TestCase):

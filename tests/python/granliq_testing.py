@@ -6,6 +6,19 @@ import subprocess
 HERE = os.path.dirname(os.path.abspath(__file__))
 LMP = os.environ.get("GRANLIQ_LMP", "lmp")
 MPIEXEC = os.environ.get("GRANLIQ_MPIEXEC", "mpirun")
+SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR", os.path.join(HERE, "..", ".."))
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def assert_png(testcase, path, min_bytes):
+    """path exists, starts with the PNG signature and holds more than min_bytes bytes (an
+    empty or failed figure is smaller)."""
+    name = os.path.basename(path)
+    testcase.assertTrue(os.path.isfile(path), name)
+    with open(path, "rb") as handle:
+        data = handle.read()
+    testcase.assertEqual(data[:8], PNG_SIGNATURE, name)
+    testcase.assertGreater(len(data), min_bytes, name)
 
 
 def run_lammps(deck, nprocs, workdir, log, variables=None, timeout=3600):

@@ -7,12 +7,9 @@ import subprocess
 import tempfile
 import unittest
 
-from granliq_testing import read_ave_time, run_lammps
+from granliq_testing import SOURCE, assert_png, read_ave_time, run_lammps
 
-SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR",
-                        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 DRUM = os.path.join(SOURCE, "examples", "drum")
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
 class DrumExample(unittest.TestCase):
@@ -31,12 +28,7 @@ class DrumExample(unittest.TestCase):
         cls.tmp.cleanup()
 
     def assert_png(self, name):
-        path = os.path.join(self.dir, name)
-        self.assertTrue(os.path.exists(path), name)
-        with open(path, "rb") as handle:
-            data = handle.read()
-        self.assertEqual(data[:8], PNG_SIGNATURE, name)
-        self.assertGreater(len(data), 5000, name)
+        assert_png(self, os.path.join(self.dir, name), 5000)
 
     def test_pictures_and_plot_are_png(self):
         pictures = sorted(f for f in os.listdir(self.dir) if f.endswith(".png"))

@@ -8,12 +8,9 @@ import subprocess
 import tempfile
 import unittest
 
-from granliq_testing import read_ave_time, read_thermo, run_lammps
+from granliq_testing import SOURCE, assert_png, read_ave_time, read_thermo, run_lammps
 
-SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR",
-                        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 MIXER = os.path.join(SOURCE, "examples", "vertical-mixer")
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 # 2000 filler beads, r = 0.92 mm, 5 wt.% water of density 1000 on glass of density 2500
 FILLER_WATER = 2000 * 0.05 * 2500.0 / 1000.0 * 4.0 / 3.0 * math.pi * 0.00092 ** 3
 
@@ -69,10 +66,7 @@ class MixerExample(unittest.TestCase):
         for view in ("side", "bottom", "liquid"):
             self.assertEqual(len([n for n in names if n.startswith("short.%s." % view)]), 3)
         for name in names:
-            with open(os.path.join(self.dir, name), "rb") as handle:
-                data = handle.read()
-            self.assertEqual(data[:8], PNG_SIGNATURE, name)
-            self.assertGreater(len(data), 5000, name)
+            assert_png(self, os.path.join(self.dir, name), 5000)
         self.assertIn("mixer.png", names)
         self.assertIn("RSD", self.plot.stdout)
 

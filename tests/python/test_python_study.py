@@ -11,10 +11,9 @@ import sys
 import tempfile
 import unittest
 
-SOURCE = os.environ.get("GRANLIQ_SOURCE_DIR",
-                        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from granliq_testing import SOURCE, assert_png
+
 STUDY = os.path.join(SOURCE, "examples", "python-study", "study.py")
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
 class PythonStudy(unittest.TestCase):
@@ -34,11 +33,7 @@ class PythonStudy(unittest.TestCase):
 
     def test_02_figures_are_png(self):
         for name in ("study.a_j.png", "study.y_w.png"):
-            path = os.path.join(self.out, name)
-            self.assertTrue(os.path.isfile(path), name)
-            self.assertGreater(os.path.getsize(path), 1000, name)
-            with open(path, "rb") as handle:
-                self.assertEqual(handle.read(8), PNG_SIGNATURE, name)
+            assert_png(self, os.path.join(self.out, name), 1000)
 
     def test_03_time_series(self):
         with open(os.path.join(self.out, "summary.json")) as handle:

@@ -406,6 +406,11 @@ void PairGranularLiquid::init_style()
   nclipped_run_start = ledger->total(FixLiquidLedger::BRIDGES_CLIPPED);
   minrad_type.assign(ntypes + 1, 0.0);
   MPI_Allreduce(&rad_min[1], &minrad_type[1], ntypes, MPI_DOUBLE, MPI_MIN, world);
+
+  // tables that no style used in the last run are dropped (the pair's own are still held
+  // here, so an unchanged table is kept); init_one() sets the laws again
+  table_cache.prune();
+  laws.assign(static_cast<size_t>(ntypes + 1) * (ntypes + 1), GL::BridgeLawProvider());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -457,7 +462,10 @@ double PairGranularLiquid::init_one(int i, int j)
                "contact distance {} (sum of the largest radii): these particles would pass "
                "through each other",
                given_cutoff, i, j, ri + rj);
-  if (!bp.wet || !(ri > 0.0) || !(rj > 0.0)) return cutoff;
+  if (!bp.wet || !(ri > 0.0) || !(rj > 0.0)) {
+    configure_laws(i, j, ri, rj, 0.0);
+    return cutoff;
+  }
   double vmax = bp.max_volume;
   if (vmax <= 0.0) {
     // a film gives the cap's share of its load; on a lattice all of it may sit in the cap
@@ -474,13 +482,13 @@ double PairGranularLiquid::init_one(int i, int j)
                    "Pair style granular/liquid: the exact Young-Laplace tables need one radius "
                    "per atom type, but type {} has radii from {} to {}",
                    t, minrad_type[t], std::max(maxrad_dynamic[t], maxrad_frozen[t]));
-    build_table(std::min(i, j), std::max(i, j), i <= j ? ri : rj, i <= j ? rj : ri, vmax);
   }
+  configure_laws(i, j, ri, rj, vmax);
 
   if (vmax > 0.0 && cutoff_type[i][j] < 0.0 && cutoff_global < 0.0) {
     double reach =
         GL::rupture_distance(bp.law_options().rupture_law, vmax, ri, rj, bp.theta_i, bp.theta_j);
-    reach = std::max(reach, rupture_distance(bp, i, j, vmax, ri, rj));
+    reach = std::max(reach, rupture_distance(i, j, vmax, ri, rj));
     cutoff = ri + rj + reach;
   }
   return cutoff;
@@ -516,131 +524,63 @@ bool PairGranularLiquid::uses_lattice(int type) const
   return true;
 }
 
-/* ---------------------------------------------------------------------- */
-
-const GL::BridgeTable *PairGranularLiquid::table_of(int itype, int jtype, bool &swapped) const
-{
-  swapped = itype > jtype;
-  const int a = swapped ? jtype : itype, b = swapped ? itype : jtype;
-  const size_t index = static_cast<size_t>(a) * (atom->ntypes + 1) + b;
-  return index < tables.size() ? tables[index].get() : nullptr;
-}
-
-/* ---------------------------------------------------------------------- */
-
-double PairGranularLiquid::capillary_force(const BridgeParams &bp, int itype, int jtype, double gap,
-                                           double volume, double ri, double rj, bool &outside) const
-{
-  if (bp.force_law == BridgeParams::FORCE_YOUNG_LAPLACE) {
-    bool swapped;
-    const GL::BridgeTable *table = table_of(itype, jtype, swapped);
-    if (table) {
-      double force;
-      const GL::TableStatus status = table->force(volume, std::max(gap, 0.0), force);
-      if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
-        return force;
-      if (status == GL::TableStatus::RUPTURED) return 0.0;
-    }
-    outside = true;
-  }
-  return GL::capillary_force(bp.law_options(), gap, volume, ri, rj, bp.theta_i, bp.theta_j,
-                             bp.surface_tension);
-}
-
-/* ---------------------------------------------------------------------- */
-
-double PairGranularLiquid::rupture_distance(const BridgeParams &bp, int itype, int jtype,
-                                            double volume, double ri, double rj) const
-{
-  if (bp.rupture_law == BridgeParams::RUPTURE_EXACT) {
-    bool swapped;
-    const GL::BridgeTable *table = table_of(itype, jtype, swapped);
-    double separation;
-    if (table) {
-      const GL::TableStatus status = table->rupture_distance(volume, separation);
-      if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
-        return separation;
-    }
-  }
-  return GL::rupture_distance(bp.law_options().rupture_law, volume, ri, rj, bp.theta_i, bp.theta_j);
-}
-
 /* ----------------------------------------------------------------------
-   fraction of a ruptured bridge's volume that goes to atom i (type itype)
+   the bridge laws of type pairs (i, j) and (j, i), i <= j, with the exact Young-Laplace table
+   of the pair where configured (built for (i, j), shared through the table cache)
 ------------------------------------------------------------------------- */
 
-void PairGranularLiquid::split(const BridgeParams &bp, int itype, int jtype, double volume,
-                               double ri, double rj, double ci, double cj, double &vi,
-                               double &vj) const
+void PairGranularLiquid::configure_laws(int i, int j, double ri, double rj, double vmax)
 {
-  GL::TransferInput in;
-  in.ri = ri;
-  in.rj = rj;
-  in.contribution_i = ci;
-  in.contribution_j = cj;
-  auto rule = static_cast<GL::TransferRule>(bp.transfer_rule);
-  if (bp.transfer_rule == BridgeParams::TRANSFER_NECK) {
-    // outside the exact table the split by particle volume takes over
-    rule = GL::TransferRule::RADIUS_CUBED;
-    bool swapped;
-    const GL::BridgeTable *table = table_of(itype, jtype, swapped);
-    double fraction;
-    if (table) {
-      const GL::TableStatus status = swapped ? table->neck_fraction_j(volume, fraction)
-                                             : table->neck_fraction_i(volume, fraction);
-      if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE) {
-        rule = GL::TransferRule::NECK_SPLIT;
-        in.neck_fraction_i = fraction;
-      }
-    }
+  const size_t n = atom->ntypes + 1;
+  for (int order = 0; order < (i == j ? 1 : 2); ++order) {
+    const int a = order ? j : i, b = order ? i : j;
+    const BridgeParams &bp = params[a][b];
+    const bool neck = bp.transfer_rule == BridgeParams::TRANSFER_NECK;
+    laws[a * n + b].configure(GL::BridgeGeometry::SPHERES, bp.law_options(),
+                              bp.force_law == BridgeParams::FORCE_YOUNG_LAPLACE,
+                              bp.rupture_law == BridgeParams::RUPTURE_EXACT, neck,
+                              neck ? GL::TransferRule::RADIUS_CUBED
+                                   : static_cast<GL::TransferRule>(bp.transfer_rule),
+                              bp.theta_i, bp.theta_j, bp.surface_tension);
+    laws[a * n + b].clear_table();
   }
-  GL::split_bridge(rule, in, volume, vi, vj);
-}
-
-/* ----------------------------------------------------------------------
-   exact Young-Laplace table of type pair (i <= j), rebuilt only if its inputs changed
-------------------------------------------------------------------------- */
-
-void PairGranularLiquid::build_table(int i, int j, double ri, double rj, double vmax)
-{
   const BridgeParams &bp = params[i][j];
+  if (!bp.wet || !bp.uses_tables()) return;
+
   const double rbig = std::max(ri, rj);
   // headroom: the largest bridge must lie inside the table, not on its last node
   const double vtop =
       std::min(TABLE_HEADROOM * vmax, TABLE_MAX_REDUCED_VOLUME * rbig * rbig * rbig);
-  const double vbottom = vtop * std::pow(10.0, -TABLE_VOLUME_DECADES);
-  const std::vector<double> key = {ri, rj, bp.theta_i, bp.theta_j, bp.surface_tension, vtop};
-  const size_t index = static_cast<size_t>(i) * (atom->ntypes + 1) + j;
-  tables.resize(static_cast<size_t>(atom->ntypes + 1) * (atom->ntypes + 1));
-  table_keys.resize(tables.size());
-  if (tables[index] && table_keys[index] == key) return;
-  if (!(vtop > 0.0)) {
-    tables[index].reset();
-    return;
-  }
-  try {
-    tables[index] = std::make_unique<GL::BridgeTable>(
-        GL::YoungLaplaceBridge(ri, rj, bp.theta_i, bp.theta_j), vbottom, vtop, bp.surface_tension);
-  } catch (std::exception &e) {
+  if (!(vtop > 0.0)) return;
+  GL::BridgeTableKey key;
+  key.geometry = GL::BridgeGeometry::SPHERES;
+  key.ri = ri;
+  key.rj = rj;
+  key.theta_i = bp.theta_i;
+  key.theta_j = bp.theta_j;
+  key.surface_tension = bp.surface_tension;
+  key.volume_max = vtop;
+  key.volume_min = vtop * std::pow(10.0, -TABLE_VOLUME_DECADES);
+  const GL::BridgeTableCache::Entry entry = table_cache.acquire(key);
+  if (!entry.table) {
     // documented fallback: the closed-form laws, the split by particle volume
-    tables[index].reset();
-    table_keys[index] = key;
-    if (comm->me == 0)
+    if (entry.built_now && comm->me == 0)
       error->warning(FLERR,
                      "Pair style granular/liquid: no exact Young-Laplace table for types {} {} "
                      "(radii {} {}, contact angles {} {} deg, volumes {} to {}): {}; "
                      "these types use the Mikami force and rupture laws and the split by "
                      "particle volume instead",
-                     i, j, ri, rj, bp.theta_i * RAD2DEG, bp.theta_j * RAD2DEG, vbottom, vtop,
-                     e.what());
+                     i, j, ri, rj, bp.theta_i * RAD2DEG, bp.theta_j * RAD2DEG, key.volume_min,
+                     key.volume_max, entry.error);
     return;
   }
-  table_keys[index] = key;
-  if (comm->me == 0)
+  laws[i * n + j].set_table(entry.table, false);
+  if (i != j) laws[j * n + i].set_table(entry.table, true);
+  if (entry.built_now && comm->me == 0)
     utils::logmesg(lmp,
                    "  granular/liquid: Young-Laplace table for types {} {}: volumes {:.4g} "
                    "to {:.4g}, built in {:.2f} s\n",
-                   i, j, vbottom, vtop, tables[index]->build_seconds());
+                   i, j, key.volume_min, key.volume_max, entry.table->build_seconds());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -853,7 +793,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         bool outside = liq[SLOT_OUTSIDE] > 0.0;
         const double fcap = contact
             ? liq[SLOT_FORCE_CONTACT]
-            : capillary_force(bp, itype, jtype, gap, vbridge, radius[i], radius[j], outside);
+            : capillary_force(itype, jtype, gap, vbridge, radius[i], radius[j], outside);
         // attractive, along the line of centres: on i towards j
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
         if (bp.viscosity > 0.0)
@@ -1110,16 +1050,14 @@ int PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_h
           const double ri = atom->radius[i], rj = atom->radius[j];
           const BridgeParams &bp = params[itype][jtype];
           bool outside = false;
-          liq[SLOT_FORCE_CONTACT] =
-              capillary_force(bp, itype, jtype, 0.0, vbridge, ri, rj, outside);
-          liq[SLOT_RUPTURE] = rupture_distance(bp, itype, jtype, vbridge, ri, rj);
+          liq[SLOT_FORCE_CONTACT] = capillary_force(itype, jtype, 0.0, vbridge, ri, rj, outside);
+          liq[SLOT_RUPTURE] = rupture_distance(itype, jtype, vbridge, ri, rj);
           liq[SLOT_OUTSIDE] = outside ? 1.0 : 0.0;
           // the split at rupture depends only on the volume and the particles
           const bool i_is_lo = self == lo;
           const int jlo = i_is_lo ? i : j, jhi = i_is_lo ? j : i;
           double v_lo, v_hi;
-          split(params[type[jlo]][type[jhi]], type[jlo], type[jhi], vbridge, radius[jlo],
-                radius[jhi], c_lo, c_hi, v_lo, v_hi);
+          split(type[jlo], type[jhi], vbridge, radius[jlo], radius[jhi], c_lo, c_hi, v_lo, v_hi);
           liq[SLOT_SHARE_LO] = v_lo;
           const double sign = i_is_lo ? -1.0 : 1.0;
           double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
@@ -1414,8 +1352,8 @@ double PairGranularLiquid::single(int i, int j, int itype, int jtype, double rsq
   const double r = sqrt(rsq);
   const double gap = std::max(0.0, r - atom->radius[i] - atom->radius[j]);
   bool outside = false;
-  const double fcap = capillary_force(params[itype][jtype], itype, jtype, gap, vbridge,
-                                      atom->radius[i], atom->radius[j], outside);
+  const double fcap =
+      capillary_force(itype, jtype, gap, vbridge, atom->radius[i], atom->radius[j], outside);
   fforce -= factor_lj * fcap / r;
   svector[single_extra - 2] = vbridge;
   svector[single_extra - 1] = fcap;

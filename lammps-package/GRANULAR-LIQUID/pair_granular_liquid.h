@@ -18,6 +18,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 
 #include "atom.h"
 #include "granular_liquid_settings.h"
+#include "liquid_bridge_provider.h"
 #include "liquid_holder.h"
 #include "pair_granular.h"
 
@@ -26,7 +27,6 @@ PairStyle(granular/liquid,PairGranularLiquid);
 
 namespace GranularLiquid {
 class FibonacciLattice;
-class BridgeTable;
 }    // namespace GranularLiquid
 
 namespace LAMMPS_NS {
@@ -86,6 +86,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // the liquid settings of type pair (i, j) and the wetting of a type, as used by the run
   const BridgeParams &liquid_settings(int i, int j) const { return params[i][j]; }
   int wetting_of(int type) const { return wetting[type]; }
+  // the exact Young-Laplace tables of this run, shared with the liquid wall fixes
+  GranularLiquid::BridgeTableCache &bridge_tables() { return table_cache; }
 
  protected:
   // history values of a bridge after those of the dry model: the liquid given by the lower and
@@ -142,21 +144,33 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   void allocate_liquid();
   void parse_liquid(int, char **, int, int, int, int, int);
   double cap_contribution(int i, const double *n_world, double r_partner);
-  // exact Young-Laplace tables of the type pairs i <= j that use them, and their inputs
-  std::vector<std::unique_ptr<GranularLiquid::BridgeTable>> tables;
-  std::vector<std::vector<double>> table_keys;
+  // the bridge laws of every ordered type pair (index i * (ntypes + 1) + j), configured at
+  // init; the exact tables they use come from table_cache, kept across runs while in use
+  std::vector<GranularLiquid::BridgeLawProvider> laws;
+  GranularLiquid::BridgeTableCache table_cache;
   std::vector<double> minrad_type;
-  const GranularLiquid::BridgeTable *table_of(int itype, int jtype, bool &swapped) const;
-  void build_table(int i, int j, double ri, double rj, double vmax);
+  const GranularLiquid::BridgeLawProvider &law(int itype, int jtype) const
+  {
+    return laws[static_cast<size_t>(itype) * (atom->ntypes + 1) + jtype];
+  }
+  void configure_laws(int i, int j, double ri, double rj, double vmax);
 
   // the bridge laws of a type pair: exact tables where configured and in range, else the
   // closed-form laws (outside = true when a table was configured but did not cover V)
-  double capillary_force(const BridgeParams &, int itype, int jtype, double gap, double volume,
-                         double ri, double rj, bool &outside) const;
-  double rupture_distance(const BridgeParams &, int itype, int jtype, double volume, double ri,
-                          double rj) const;
-  void split(const BridgeParams &, int itype, int jtype, double volume, double ri, double rj,
-             double ci, double cj, double &vi, double &vj) const;
+  double capillary_force(int itype, int jtype, double gap, double volume, double ri, double rj,
+                         bool &outside) const
+  {
+    return law(itype, jtype).force(gap, volume, ri, rj, outside);
+  }
+  double rupture_distance(int itype, int jtype, double volume, double ri, double rj) const
+  {
+    return law(itype, jtype).rupture_distance(volume, ri, rj);
+  }
+  void split(int itype, int jtype, double volume, double ri, double rj, double ci, double cj,
+             double &vi, double &vj) const
+  {
+    law(itype, jtype).split(volume, ri, rj, ci, cj, vi, vj);
+  }
   void process_events();
   void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
                          double volume, double *fpair, double *torque_i, double *torque_j,

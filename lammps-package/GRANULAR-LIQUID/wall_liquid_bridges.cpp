@@ -183,7 +183,7 @@ void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model
                     "Fix {}: needs a dry normal model that acts only in "
                     "contact (e.g. hertz/material)",
                     who);
-  if (settings.wet && settings.uses_tables()) build_tables(lmp, who);
+  configure_laws(lmp, who);
 }
 
 /* ----------------------------------------------------------------------
@@ -214,33 +214,16 @@ WallLiquidBridges::~WallLiquidBridges() = default;
 
 double WallLiquidBridges::force(double gap, double volume, double radius, int type) const
 {
-  if (settings.force_law == LiquidBridgeSettings::FORCE_YOUNG_LAPLACE &&
-      type < (int) tables.size() && tables[type]) {
-    double value;
-    const GL::TableStatus status = tables[type]->force(volume, std::max(gap, 0.0), value);
-    if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
-      return value;
-    if (status == GL::TableStatus::RUPTURED) return 0.0;
-  }
-  // closed-form laws, also for bridges above the exact table (documented fallback)
-  return GL::capillary_force_wall(settings.law_options(), gap, volume, radius,
-                                  pair->particle_contact_angle(type), settings.theta_i,
-                                  settings.surface_tension);
+  // the closed-form laws also answer above the exact table (documented fallback)
+  bool outside = false;
+  return laws[type].force(gap, volume, radius, 0.0, outside);
 }
 
 /* ---------------------------------------------------------------------- */
 
 double WallLiquidBridges::rupture_distance(double volume, double radius, int type) const
 {
-  if (settings.rupture_law == LiquidBridgeSettings::RUPTURE_EXACT && type < (int) tables.size() &&
-      tables[type]) {
-    double value;
-    const GL::TableStatus status = tables[type]->rupture_distance(volume, value);
-    if (status == GL::TableStatus::OK || status == GL::TableStatus::VOLUME_BELOW_RANGE)
-      return value;
-  }
-  return GL::rupture_distance_wall(settings.law_options().rupture_law, volume, radius,
-                                   pair->particle_contact_angle(type), settings.theta_i);
+  return laws[type].rupture_distance(volume, radius, 0.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -342,10 +325,19 @@ void WallLiquidBridges::store_contact(double *row, const double *xi, const Granu
    keeping wall adds), at most 0.05 R^3, the solver's checked range
 ------------------------------------------------------------------------- */
 
-void WallLiquidBridges::build_tables(LAMMPS *lmp, const std::string &who)
+void WallLiquidBridges::configure_laws(LAMMPS *lmp, const std::string &who)
 {
   Atom *atom = lmp->atom;
   const int ntypes = atom->ntypes;
+  laws.assign(ntypes + 1, GL::BridgeLawProvider());
+  const bool table_force = settings.force_law == LiquidBridgeSettings::FORCE_YOUNG_LAPLACE;
+  const bool table_rupture = settings.rupture_law == LiquidBridgeSettings::RUPTURE_EXACT;
+  for (int t = 1; t <= ntypes; ++t)
+    laws[t].configure(GL::BridgeGeometry::SPHERE_PLANE, settings.law_options(), table_force,
+                      table_rupture, false, GL::TransferRule::HALF, pair->particle_contact_angle(t),
+                      settings.theta_i, settings.surface_tension);
+  if (!settings.wet || !settings.uses_tables()) return;
+
   auto *avec = AtomVecSphereLiquid::require(lmp, "Fix " + who + ":");
   const int npoints = avec->get_npoints();
   std::vector<double> rmin(ntypes + 1, 1.0e300), rmax(ntypes + 1, 0.0), rmin_all(ntypes + 1),
@@ -363,8 +355,6 @@ void WallLiquidBridges::build_tables(LAMMPS *lmp, const std::string &who)
   MPI_Allreduce(&rmax[1], &rmax_all[1], ntypes, MPI_DOUBLE, MPI_MAX, lmp->world);
   MPI_Allreduce(&load, &load_all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
 
-  tables.resize(ntypes + 1);
-  table_keys.resize(ntypes + 1);
   const double cap_share = 0.5 * (1.0 - cos_wall_cap);
   for (int t = 1; t <= ntypes; ++t) {
     if (!(rmax_all[t] > 0.0)) continue;
@@ -380,36 +370,34 @@ void WallLiquidBridges::build_tables(LAMMPS *lmp, const std::string &who)
     // headroom: the largest bridge must lie inside the table, not on its last node
     const double vtop =
         std::min(TABLE_HEADROOM * vmax, WALL_TABLE_MAX_REDUCED_VOLUME * radius * radius * radius);
-    const double vbottom = vtop * WALL_TABLE_RANGE;
-    const double theta_p = pair->particle_contact_angle(t);
-    const std::vector<double> key = {radius, theta_p, settings.theta_i, settings.surface_tension,
-                                     vtop};
-    if (tables[t] && table_keys[t] == key) continue;
-    tables[t].reset();
     if (!(vtop > 0.0)) continue;
-    try {
-      tables[t] = std::make_unique<GL::BridgeTable>(
-          GL::YoungLaplaceBridge::sphere_plane(radius, theta_p, settings.theta_i), vbottom, vtop,
-          settings.surface_tension);
-    } catch (std::exception &e) {
+    GL::BridgeTableKey key;
+    key.geometry = GL::BridgeGeometry::SPHERE_PLANE;
+    key.ri = radius;
+    key.theta_i = pair->particle_contact_angle(t);
+    key.theta_j = settings.theta_i;
+    key.surface_tension = settings.surface_tension;
+    key.volume_max = vtop;
+    key.volume_min = vtop * WALL_TABLE_RANGE;
+    // every wall fix with the same walls and particles gets the same table
+    const GL::BridgeTableCache::Entry entry = pair->bridge_tables().acquire(key);
+    if (!entry.table) {
       // documented fallback: the closed-form Mikami particle-wall laws
-      tables[t].reset();
-      table_keys[t] = key;
-      if (lmp->comm->me == 0)
+      if (entry.built_now && lmp->comm->me == 0)
         lmp->error->warning(FLERR,
                             "Fix {}: no exact sphere-plane table for type {} (radius {}, "
                             "contact angles {} / {} deg, volumes {} to {}): {}; this type uses "
                             "the Mikami particle-wall laws instead",
-                            who, t, radius, theta_p * RAD2DEG, settings.theta_i * RAD2DEG, vbottom,
-                            vtop, e.what());
+                            who, t, radius, key.theta_i * RAD2DEG, key.theta_j * RAD2DEG,
+                            key.volume_min, key.volume_max, entry.error);
       continue;
     }
-    table_keys[t] = key;
-    if (lmp->comm->me == 0)
+    laws[t].set_table(entry.table);
+    if (entry.built_now && lmp->comm->me == 0)
       utils::logmesg(lmp,
                      "  {}: sphere-plane Young-Laplace table for type {}: volumes {:.4g} to "
-                     "{:.4g}, built in {:.2f} s\n",
-                     who, t, vbottom, vtop, tables[t]->build_seconds());
+                     "{:.4g}, built in {:.2f} s (shared by every wall fix that needs it)\n",
+                     who, t, key.volume_min, key.volume_max, entry.table->build_seconds());
   }
 }
 

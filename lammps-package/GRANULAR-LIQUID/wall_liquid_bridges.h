@@ -12,6 +12,7 @@
 
 #include "granular_liquid_events.h"
 #include "granular_liquid_settings.h"
+#include "liquid_bridge_provider.h"
 #include "lmptype.h"
 
 #include <cstdio>
@@ -19,10 +20,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-namespace GranularLiquid {
-class BridgeTable;
-}
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -103,10 +100,10 @@ class WallLiquidBridges {
   PairGranularLiquid *pair;
 
  private:
-  // exact sphere-plane tables per particle type and their inputs
-  std::vector<std::unique_ptr<GranularLiquid::BridgeTable>> tables;
-  std::vector<std::vector<double>> table_keys;
-  void build_tables(LAMMPS *lmp, const std::string &who);
+  // sphere-plane bridge laws per particle type, with the exact tables (shared through the
+  // pair style's table cache) where configured
+  std::vector<GranularLiquid::BridgeLawProvider> laws;
+  void configure_laws(LAMMPS *lmp, const std::string &who);
   std::vector<double> events_local, events_all, replies_local, replies_all;
   EventGather events;
 };

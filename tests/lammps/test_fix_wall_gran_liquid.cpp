@@ -7,7 +7,9 @@
 #include "liquid_bridge_laws.h"
 #include "liquid_viscous.h"
 #include "liquid_young_laplace.h"
+#include "force.h"
 #include "modify.h"
+#include "pair_granular_liquid.h"
 #include "update.h"
 
 #include "core.h"
@@ -140,6 +142,55 @@ TEST_F(WallLiquidTest, ExactSpherePlaneBridge)
   }
   EXPECT_GT(samples, 5);
   EXPECT_NEAR(previous_gap, s_rupture, 1e-3 * s_rupture + 2 * SPEED * DT);
+}
+
+TEST_F(WallLiquidTest, WallFixesShareTheirExactTables)
+{
+  // three wall fixes with exact laws, two of them with the same wall: two sphere-plane tables
+  // are built, once, and kept for the next run while nothing changed
+  make_bead(5.0e-6);
+  const std::string law = " liquid young/laplace surface_tension 0.0728 contact_angle ";
+  BEGIN_HIDE_OUTPUT();
+  // little liquid: the tables' ranges follow the load (below their cap of 0.05 R^3)
+  command("set_liquid all mass_fraction 0.0001 density 1000");
+  command("fix floor all wall/gran/liquid granular " + DRY + " zplane 0.0 NULL" + law + "40");
+  command("fix lid all wall/gran/liquid granular " + DRY + " zplane NULL 0.006" + law + "40");
+  command("region side block -0.003 0.003 -0.003 0.003 -0.001 0.007 side in");
+  command("fix side all wall/gran/region/liquid granular " + DRY + " region side" + law + "30");
+  END_HIDE_OUTPUT();
+  auto *pair = dynamic_cast<LAMMPS_NS::PairGranularLiquid *>(lmp->force->pair);
+  ASSERT_NE(pair, nullptr);
+
+  auto count = [](const std::string &text, const std::string &what) {
+    int n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  BEGIN_CAPTURE_OUTPUT();
+  command("run 0 post no");
+  std::string output = END_CAPTURE_OUTPUT();
+  EXPECT_EQ(count(output, "sphere-plane Young-Laplace table for type 1"), 2) << output;
+  const int builds = pair->bridge_tables().builds();
+  EXPECT_EQ(builds, 3);    // the particle pair's table, and one per wall angle
+  EXPECT_EQ(pair->bridge_tables().size(), 3);
+
+  BEGIN_CAPTURE_OUTPUT();
+  command("run 0 post no");
+  output = END_CAPTURE_OUTPUT();
+  EXPECT_EQ(count(output, "Young-Laplace table"), 0) << output;
+  EXPECT_EQ(pair->bridge_tables().builds(), builds);
+
+  // more liquid: new ranges, new tables; the old ones are dropped at the next set-up
+  BEGIN_HIDE_OUTPUT();
+  command("set_liquid all mass_fraction 0.0002 density 1000");
+  command("run 0 post no");
+  END_HIDE_OUTPUT();
+  EXPECT_EQ(pair->bridge_tables().builds(), 2 * builds);
+  BEGIN_HIDE_OUTPUT();
+  command("run 0 post no");
+  END_HIDE_OUTPUT();
+  EXPECT_EQ(pair->bridge_tables().size(), 3);
+  EXPECT_EQ(pair->bridge_tables().builds(), 2 * builds);
 }
 
 TEST_F(WallLiquidTest, PullOffFromFlatWallFollowsTheSpherePlaneLaw)

@@ -24,6 +24,8 @@
 
 using LAMMPS_NS::AtomVecSphereLiquid;
 using ::testing::ContainsRegex;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace GL = GranularLiquid;
 
@@ -286,22 +288,26 @@ TEST_F(PairLiquidTest, NoExactTableFallsBackWithAWarning)
 {
   // the exact solver finds no bridge between a very poorly wetting small bead and a well
   // wetted large one at larger volumes (types 1 2: 150 / 0 deg, Rj/Ri = 2): the default neck
-  // split then falls back to the closed-form laws, with a warning, not an error
+  // split then falls back to the closed-form laws, with a warning, not an error; the failed
+  // build is remembered, so the next run neither tries again nor warns again
   make_pair(5.0e-6, "wetting film");
-  BEGIN_HIDE_OUTPUT();
+  BEGIN_CAPTURE_OUTPUT();
   const std::string dry = "hertz/material 5.4e8 0.6 0.25 damping coeff_restitution "
                           "tangential mindlin NULL 0.9258 0.5";
   command("pair_coeff 1 1 " + dry + " liquid mikami surface_tension 0.0728 contact_angle 150");
   command("pair_coeff 2 2 " + dry +
           " liquid mikami surface_tension 0.0728 contact_angle 0 wetting film");
-  END_HIDE_OUTPUT();
+  command("run 0 post no");
+  auto output = END_CAPTURE_OUTPUT();
+  ASSERT_THAT(output, ContainsRegex("WARNING: Pair style granular/liquid: no exact Young-Laplace "
+                                    "table for types 1 2"));
   const double filler_liquid = total_liquid(2);
   move_filler(-PULL_SPEED);
   BEGIN_CAPTURE_OUTPUT();
   command("run 1 post no");
-  auto output = END_CAPTURE_OUTPUT();
-  ASSERT_THAT(output, ContainsRegex("WARNING: Pair style granular/liquid: no exact Young-Laplace "
-                                    "table for types 1 2"));
+  output = END_CAPTURE_OUTPUT();
+  EXPECT_THAT(output, Not(HasSubstr("no exact Young-Laplace table")));
+  EXPECT_THAT(output, Not(HasSubstr("Young-Laplace table for types")));    // nothing rebuilt
   run(999);
   EXPECT_EQ(nbridges(), 1.0) << "formed " << lmp->force->pair->pvector[2] << " ruptured "
                              << lmp->force->pair->pvector[3] << " gap " << gap();

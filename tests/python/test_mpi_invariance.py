@@ -1,6 +1,13 @@
 """Per-atom liquid and orientation are the same, by atom ID and bit for bit, whatever the
 number of MPI ranks, and after a restart in the middle of the run. The deck moves wet
-particles through a periodic box so that they migrate between ranks many times."""
+particles through a periodic box so that they migrate between ranks many times.
+
+The particles here do not interact (pair_style zero): bit-for-bit equality across rank counts
+holds only without forces, whose sums depend on the order of the neighbor lists. This test
+proves the transport of the per-atom liquid and orientation (exchange, borders, sorting,
+restart). Interacting wet particles with bridges forming and rupturing are compared across
+1, 2 and 4 ranks and newton on/off, per atom to 1e-10, in test_pair_conservation.py
+(test_per_atom_liquid_independent_of_ranks_and_newton) and test_compute_invariance.py."""
 import math
 import os
 import tempfile

@@ -205,10 +205,23 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  // pass 1: bridges that form or rupture in this step (none during setup, as the pair style)
-  if (liquid.wet() && history_update) {
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit) find_contacts(i, true);
+  // pass 1: bridges that form or rupture in this step (none during setup, as the pair style).
+  // Its region contacts serve the force pass too: the events change only history values,
+  // never the slots or the contacts (a contact found only with a new bridge's longer search
+  // reach would get no force in this step anyway: it neither touches nor holds a bridge)
+  const bool event_pass = liquid.wet() && history_update;
+  if (event_pass) {
+    step_contacts.clear();
+    step_slots.clear();
+    step_start.assign(nlocal + 1, 0);
+    for (int i = 0; i < nlocal; i++) {
+      step_start[i] = static_cast<int>(step_contacts.size());
+      if (!(mask[i] & groupbit)) continue;
+      const int nc = find_contacts(i, true);
+      step_contacts.insert(step_contacts.end(), region->contact, region->contact + nc);
+      step_slots.insert(step_slots.end(), contact_slot.begin(), contact_slot.begin() + nc);
+    }
+    step_start[nlocal] = static_cast<int>(step_contacts.size());
     liquid.process(lmp, [this](int i, int slot) {
       return history_many[i][slot] + dry_history;
     });
@@ -224,11 +237,22 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
   // pass 2: forces
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const int nc = find_contacts(i, false);
+    int nc;
+    const int *slots;
+    if (event_pass) {
+      nc = step_start[i + 1] - step_start[i];
+      // back into the region: velocity_contact() reads its contact list
+      std::copy(step_contacts.begin() + step_start[i], step_contacts.begin() + step_start[i + 1],
+                region->contact);
+      slots = step_slots.data() + step_start[i];
+    } else {
+      nc = find_contacts(i, false);
+      slots = contact_slot.data();
+    }
 
     for (int ic = 0; ic < nc; ic++) {
       const auto &c = region->contact[ic];
-      double *history = history_many[i][contact_slot[ic]];
+      double *history = history_many[i][slots[ic]];
 
       model->dx[0] = c.delx;
       model->dx[1] = c.dely;

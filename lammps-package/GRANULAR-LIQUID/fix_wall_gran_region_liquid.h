@@ -18,6 +18,7 @@ FixStyle(wall/gran/region/liquid,FixWallGranRegionLiquid);
 
 #include "fix_wall_gran_region.h"
 #include "liquid_holder.h"
+#include "region.h"
 #include "wall_liquid_bridges.h"
 
 #include <vector>
@@ -42,6 +43,10 @@ class FixWallGranRegionLiquid : public FixWallGranRegion, public LiquidHolder {
   int dry_history;                  // history values of the dry model; the liquid slots follow
   std::vector<int> contact_slot;    // region contact -> history slot of the current atom
   double nclipped;                  // bridges ruptured because their wall vanished
+  // the region contacts found by the event pass of this step, reused by the force pass:
+  // atom i's are entries step_start[i] .. step_start[i + 1] - 1, with their history slots
+  std::vector<Region::Contact> step_contacts;
+  std::vector<int> step_slots, step_start;
 
   int find_contacts(int i, bool find_events);
   void remove_slot(int i, int slot);

@@ -84,6 +84,7 @@ static constexpr double TABLE_VOLUME_DECADES = 4.0;
 static constexpr double TABLE_HEADROOM = 2.0;
 static constexpr double RADIUS_TOLERANCE = 1.0e-9;
 static constexpr double BIG_RADIUS = 1.0e300;
+static constexpr char HISTORY_FIX_ID[] = "NEIGH_HISTORY_GRANULAR_LIQUID";
 
 /* ---------------------------------------------------------------------- */
 
@@ -106,13 +107,27 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
   pvector = new double[nextra];
   for (int m = 0; m < nextra; ++m) pvector[m] = 0.0;
 
-  // the restart guard must come before the history fix, which takes the dummy's place
-  id_guard = utils::strdup(std::string("LIQUID_RESTART_GUARD") + std::to_string(instance_me));
+  // The internal fixes get fixed IDs, not IDs numbered by the pair instance as PairGranular's:
+  // the restart file names the history fix by its ID, and the count of pair styles created
+  // in the process (an earlier pair_style, "clear", a second LAMMPS instance in Python)
+  // differs between the writer and the reader, which then silently lost every bridge.
+  // Unique, since one granular/liquid exists at a time (Force deletes the old pair style
+  // first; no hybrid).
+  if (modify->get_fix_by_id(HISTORY_FIX_ID))
+    error->all(FLERR,
+               "Pair style granular/liquid: only one instance at a time (not as a sub-style of "
+               "pair_style hybrid)");
   modify->delete_fix(id_dummy);
+  delete[] id_dummy;
+  delete[] id_history;
+  id_dummy = utils::strdup(std::string(HISTORY_FIX_ID) + "_DUMMY");
+  id_history = utils::strdup(HISTORY_FIX_ID);
+  // the restart guard must come before the history fix, which takes the dummy's place
+  id_guard = utils::strdup("LIQUID_RESTART_GUARD");
   modify->add_fix(fmt::format("{} all LIQUID_RESTART_GUARD", id_guard));
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(fmt::format("{} all DUMMY", id_dummy)));
   // moves bridge events between the ranks that hold the two particles
-  id_events = utils::strdup(std::string("LIQUID_BRIDGE_EVENTS") + std::to_string(instance_me));
+  id_events = utils::strdup("LIQUID_BRIDGE_EVENTS");
   events_fix = dynamic_cast<FixLiquidBridgeEvents *>(
       modify->add_fix(fmt::format("{} all LIQUID_BRIDGE_EVENTS", id_events)));
 }

@@ -87,7 +87,7 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
     WallLiquidBridges::update_rigid_masses(lmp, fix_rigid, mass_rigid, nmax,
                                            "wall/gran/liquid:mass_rigid");
 
-  // wall position and velocity, as fix wall/gran
+  // wall position and velocity: as LAMMPS FixWallGran::post_force() (LAMMPS 4 Jul 2026)
   double wlo = lo, whi = hi;
   double vwall[3] = {0.0, 0.0, 0.0};
   double w0[3] = {0.0, 0.0, 0.0};

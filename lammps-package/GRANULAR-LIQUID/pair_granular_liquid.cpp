@@ -607,6 +607,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 
   ev_init(eflag, vflag);
 
+  // as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026): effective masses of rigid bodies
   if (fix_rigid && neighbor->ago == 0) {
     int tmp;
     int *body = (int *) fix_rigid->extract("body", tmp);

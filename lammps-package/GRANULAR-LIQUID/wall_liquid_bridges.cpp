@@ -188,6 +188,7 @@ void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model
 
 /* ----------------------------------------------------------------------
    rigid-body masses of the owned atoms, as the granular wall fixes use them
+   (as LAMMPS FixWallGran::post_force(), LAMMPS 4 Jul 2026)
 ------------------------------------------------------------------------- */
 
 void WallLiquidBridges::update_rigid_masses(LAMMPS *lmp, Fix *fix_rigid, double *&mass_rigid,

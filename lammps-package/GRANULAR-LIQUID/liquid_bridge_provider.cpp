@@ -29,7 +29,8 @@ bool BridgeTableKey::operator==(const BridgeTableKey &other) const
 
 /* ---------------------------------------------------------------------- */
 
-BridgeTableCache::Entry BridgeTableCache::acquire(const BridgeTableKey &key)
+BridgeTableCache::Entry BridgeTableCache::acquire(const BridgeTableKey &key,
+                                                  const BridgeTable::RowDistributor &distribute)
 {
   auto found = entries.find(key);
   if (found != entries.end()) {
@@ -42,9 +43,9 @@ BridgeTableCache::Entry BridgeTableCache::acquire(const BridgeTableKey &key)
     const YoungLaplaceBridge bridge = (key.geometry == BridgeGeometry::SPHERE_PLANE)
         ? YoungLaplaceBridge::sphere_plane(key.ri, key.theta_i, key.theta_j)
         : YoungLaplaceBridge(key.ri, key.rj, key.theta_i, key.theta_j);
-    entry.table =
-        std::make_shared<const BridgeTable>(bridge, key.volume_min, key.volume_max,
-                                            key.surface_tension, key.nvolumes, key.nseparations);
+    entry.table = std::make_shared<const BridgeTable>(bridge, key.volume_min, key.volume_max,
+                                                      key.surface_tension, key.nvolumes,
+                                                      key.nseparations, distribute);
   } catch (std::exception &e) {
     entry.table.reset();
     entry.error = e.what();

@@ -50,9 +50,10 @@ class BridgeTableCache {
     bool built_now = false;                      // true for the caller that built it
   };
 
-  // the table of key, built on the first request; a failed build is remembered (with its
-  // message) and not tried again for the same key
-  Entry acquire(const BridgeTableKey &key);
+  // the table of key, built on the first request (its rows solved by distribute, see
+  // BridgeTable); a failed build is remembered (with its message) and not tried again for
+  // the same key
+  Entry acquire(const BridgeTableKey &key, const BridgeTable::RowDistributor &distribute = nullptr);
   // drops the tables no provider holds any more; returns how many
   int prune();
   int size() const { return static_cast<int>(entries.size()); }

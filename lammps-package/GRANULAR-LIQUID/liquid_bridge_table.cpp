@@ -59,6 +59,17 @@ const char *GranularLiquid::table_status_name(TableStatus status)
 
 BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max,
                          double gamma, int nvolumes, int nseparations) :
+    BridgeTable(bridge, volume_min, volume_max, gamma, nvolumes, nseparations, nullptr)
+{
+}
+
+// a solved row: status (1 = solved), at_branch_end, ln S_c, neck fraction, largest force
+// mismatch, then the forces at the nsep separations
+static constexpr int ROW_HEADER = 5;
+
+BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max,
+                         double gamma, int nvolumes, int nseparations,
+                         const RowDistributor &distribute) :
     yl(bridge),
     nvol(nvolumes), nsep(nseparations), build_time(0.0), mismatch(0.0), branch_end_count(0),
     signed_storage(false)
@@ -96,29 +107,52 @@ BridgeTable::BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, do
     const double w = static_cast<double>(m) / (nsep - 1);
     fractions[m] = (m == 0) ? 0.0 : (m == nsep - 1) ? 1.0 : 0.5 * (1.0 - std::cos(PI * w));
   }
-  std::vector<YoungLaplaceState> states(nsep);
+  auto volume_of = [&](int k) {
+    return (k == nvol - 1) ? vmax_reduced : std::exp(log_vmin + k * dlog_v);
+  };
+  const int row_size = ROW_HEADER + nsep;
+  auto solve = [&](int k, double *row) {
+    std::vector<YoungLaplaceState> states(nsep);
+    const YoungLaplaceRupture rup =
+        yl.solve_branch_reduced(volume_of(k), nsep, fractions.data(), states.data());
+    std::fill(row, row + row_size, 0.0);
+    if (rup.status != BridgeStatus::OK) return;    // status 0: reported below, by every caller
+    row[0] = 1.0;
+    row[1] = rup.at_branch_end ? 1.0 : 0.0;
+    row[2] = std::log(rup.separation);
+    row[3] = rup.state.neck_fraction_i;
+    for (int m = 0; m < nsep; ++m) {
+      row[ROW_HEADER + m] = states[m].force;
+      row[4] = std::max(row[4], states[m].force_mismatch);
+    }
+  };
+  std::vector<double> rows(static_cast<size_t>(nvol) * row_size, 0.0);
+  if (distribute)
+    distribute(nvol, row_size, solve, rows.data());
+  else
+    for (int k = 0; k < nvol; ++k) solve(k, rows.data() + static_cast<size_t>(k) * row_size);
 
   for (int k = 0; k < nvol; ++k) {
-    const double v = (k == nvol - 1) ? vmax_reduced : std::exp(log_vmin + k * dlog_v);
-    const YoungLaplaceRupture rup =
-        yl.solve_branch_reduced(v, nsep, fractions.data(), states.data());
-    if (rup.status != BridgeStatus::OK) {
+    const double *row = rows.data() + static_cast<size_t>(k) * row_size;
+    if (row[0] != 1.0) {
       std::ostringstream msg;
       msg << "bridge table: the Young-Laplace solver found no "
-          << (yl.is_plane() ? "sphere-plane" : "sphere-sphere") << " bridge at V/Ri^3 = " << v
-          << " (Rj/Ri = " << yl.radius_ratio() << ", theta_i = " << yl.theta_i()
-          << " rad, theta_j = " << yl.theta_j() << " rad); narrow the volume range";
+          << (yl.is_plane() ? "sphere-plane" : "sphere-sphere")
+          << " bridge at V/Ri^3 = " << volume_of(k) << " (Rj/Ri = " << yl.radius_ratio()
+          << ", theta_i = " << yl.theta_i() << " rad, theta_j = " << yl.theta_j()
+          << " rad); narrow the volume range";
       throw std::runtime_error(msg.str());
     }
-    if (rup.at_branch_end) ++branch_end_count;
-    log_rupture[k] = std::log(rup.separation);
-    fraction[k] = rup.state.neck_fraction_i;
+    if (row[1] != 0.0) ++branch_end_count;
+    log_rupture[k] = row[2];
+    fraction[k] = row[3];
+    mismatch = std::max(mismatch, row[4]);
     for (int m = 0; m < nsep; ++m) {
-      stored_force[static_cast<size_t>(k) * nsep + m] = states[m].force;
-      mismatch = std::max(mismatch, states[m].force_mismatch);
+      const double force = row[ROW_HEADER + m];
+      stored_force[static_cast<size_t>(k) * nsep + m] = force;
       // ln F (accurate where F falls by orders of magnitude towards rupture) needs F > 0;
       // poorly wetting surfaces (F < 0 at contact for theta > 90 deg) store F itself
-      if (!(states[m].force > 0.0)) signed_storage = true;
+      if (!(force > 0.0)) signed_storage = true;
     }
   }
   if (!signed_storage)

@@ -25,6 +25,7 @@
 
 #include "liquid_young_laplace.h"
 
+#include <functional>
 #include <vector>
 
 namespace GranularLiquid {
@@ -48,6 +49,16 @@ class BridgeTable {
   // fails at a node (the message names the volume)
   BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max, double gamma,
               int nvolumes = DEFAULT_VOLUMES, int nseparations = DEFAULT_SEPARATIONS);
+
+  // Who solves the rows (one volume each, independent of each other): distribute(nrows,
+  // row_size, solve, rows) must leave solve(k, rows + k * row_size)'s result in every row k.
+  // The default solves them all in turn; a parallel caller may solve a share on each process
+  // and combine the rows (e.g. zero-filled and summed). A row is computed by the same code
+  // whoever solves it, so the table does not depend on the distribution, bit for bit.
+  using RowDistributor = std::function<void(
+      int nrows, int row_size, const std::function<void(int, double *)> &solve, double *rows)>;
+  BridgeTable(const YoungLaplaceBridge &bridge, double volume_min, double volume_max, double gamma,
+              int nvolumes, int nseparations, const RowDistributor &distribute);
 
   // dimensional run-time lookups
   TableStatus force(double volume, double separation, double &force_out) const;

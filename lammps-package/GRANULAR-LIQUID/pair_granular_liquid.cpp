@@ -55,6 +55,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -540,6 +542,34 @@ bool PairGranularLiquid::uses_lattice(int type) const
 }
 
 /* ----------------------------------------------------------------------
+   the rows (volumes) of a new exact table are solved by the ranks in turn, row k by rank
+   k % nprocs, and summed over the ranks (the other ranks' rows are zero: the sum is exact):
+   one collective at set-up that divides the build time by the number of ranks, up to the
+   number of rows; every rank calls it for the same tables in the same order
+------------------------------------------------------------------------- */
+
+GL::BridgeTable::RowDistributor PairGranularLiquid::table_row_distributor() const
+{
+  const MPI_Comm comm_world = world;
+  const int me = comm->me, nprocs = comm->nprocs;
+  return [comm_world, me, nprocs](int nrows, int row_size,
+                                  const std::function<void(int, double *)> &solve, double *rows) {
+    std::vector<double> mine(static_cast<size_t>(nrows) * row_size, 0.0);
+    for (int k = me; k < nrows; k += nprocs) {
+      double *row = mine.data() + static_cast<size_t>(k) * row_size;
+      // a throw would leave the other ranks waiting below: an unsolved row (all zero) makes
+      // every rank report the same failure instead
+      try {
+        solve(k, row);
+      } catch (std::exception &) {
+        std::fill(row, row + row_size, 0.0);
+      }
+    }
+    MPI_Allreduce(mine.data(), rows, nrows * row_size, MPI_DOUBLE, MPI_SUM, comm_world);
+  };
+}
+
+/* ----------------------------------------------------------------------
    the bridge laws of type pairs (i, j) and (j, i), i <= j, with the exact Young-Laplace table
    of the pair where configured (built for (i, j), shared through the table cache)
 ------------------------------------------------------------------------- */
@@ -576,7 +606,7 @@ void PairGranularLiquid::configure_laws(int i, int j, double ri, double rj, doub
   key.surface_tension = bp.surface_tension;
   key.volume_max = vtop;
   key.volume_min = vtop * std::pow(10.0, -TABLE_VOLUME_DECADES);
-  const GL::BridgeTableCache::Entry entry = table_cache.acquire(key);
+  const GL::BridgeTableCache::Entry entry = table_cache.acquire(key, table_row_distributor());
   if (!entry.table) {
     // documented fallback: the closed-form laws, the split by particle volume
     if (entry.built_now && comm->me == 0)

@@ -88,6 +88,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   int wetting_of(int type) const { return wetting[type]; }
   // the exact Young-Laplace tables of this run, shared with the liquid wall fixes
   GranularLiquid::BridgeTableCache &bridge_tables() { return table_cache; }
+  // solves the rows of a new exact table on all ranks in turn (collective, set-up only)
+  GranularLiquid::BridgeTable::RowDistributor table_row_distributor() const;
 
  protected:
   // history values of a bridge after those of the dry model: the liquid given by the lower and

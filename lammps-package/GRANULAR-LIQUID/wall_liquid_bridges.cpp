@@ -381,7 +381,8 @@ void WallLiquidBridges::configure_laws(LAMMPS *lmp, const std::string &who)
     key.volume_max = vtop;
     key.volume_min = vtop * WALL_TABLE_RANGE;
     // every wall fix with the same walls and particles gets the same table
-    const GL::BridgeTableCache::Entry entry = pair->bridge_tables().acquire(key);
+    const GL::BridgeTableCache::Entry entry =
+        pair->bridge_tables().acquire(key, pair->table_row_distributor());
     if (!entry.table) {
       // documented fallback: the closed-form Mikami particle-wall laws
       if (entry.built_now && lmp->comm->me == 0)

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <vector>
 #include <random>
 
 using namespace GranularLiquid;
@@ -178,4 +181,50 @@ TEST(BridgeLawProvider, TableAnswersAndSwappedNeckSplit)
   double vi, vj;
   ij.split(vbig, ri, rj, 0.0, 0.0, vi, vj);
   EXPECT_NEAR(vi / vbig, ri * ri * ri / (ri * ri * ri + rj * rj * rj), 1e-15);
+}
+
+TEST(BridgeTable, RowsSolvedByTwoProcessesGiveTheSameTable)
+{
+  // what the pair style does on two MPI ranks: each solves every other row into a zeroed
+  // copy, and the copies are summed; the table must equal the serial one bit for bit
+  const BridgeTableKey key = small_key(BridgeGeometry::SPHERES, 1e-3, 0.5e-3, 0.0, 60 * DEG);
+  const YoungLaplaceBridge bridge(key.ri, key.rj, key.theta_i, key.theta_j);
+  const BridgeTable serial(bridge, key.volume_min, key.volume_max, key.surface_tension,
+                           key.nvolumes, key.nseparations);
+  int solved = 0;
+  auto two_ranks = [&solved](int nrows, int row_size,
+                             const std::function<void(int, double *)> &solve, double *rows) {
+    std::vector<double> rank0(static_cast<size_t>(nrows) * row_size, 0.0), rank1 = rank0;
+    for (int k = 1; k < nrows; k += 2) solve(k, rank1.data() + static_cast<size_t>(k) * row_size);
+    for (int k = 0; k < nrows; k += 2) solve(k, rank0.data() + static_cast<size_t>(k) * row_size);
+    for (size_t n = 0; n < rank0.size(); ++n) rows[n] = rank0[n] + rank1[n];
+    solved += nrows;
+  };
+  const BridgeTable parallel(bridge, key.volume_min, key.volume_max, key.surface_tension,
+                             key.nvolumes, key.nseparations, two_ranks);
+  EXPECT_EQ(solved, key.nvolumes);
+  std::mt19937 gen(9);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int k = 0; k < 200; ++k) {
+    const double v = key.volume_min * std::pow(key.volume_max / key.volume_min, uni(gen));
+    double a, b;
+    EXPECT_EQ(serial.rupture_distance(v, a), parallel.rupture_distance(v, b));
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(serial.neck_fraction_i(v, a), parallel.neck_fraction_i(v, b));
+    EXPECT_EQ(a, b);
+    const double gap = uni(gen) * 0.2 * key.ri;
+    EXPECT_EQ(serial.force(v, gap, a), parallel.force(v, gap, b));
+    EXPECT_EQ(a, b);
+  }
+  EXPECT_EQ(serial.max_force_mismatch(), parallel.max_force_mismatch());
+  EXPECT_EQ(serial.branch_end_nodes(), parallel.branch_end_nodes());
+
+  // a row nobody solved (all zero) is reported as the solver's failure, not used
+  auto lose_one = [](int nrows, int row_size, const std::function<void(int, double *)> &solve,
+                     double *rows) {
+    for (int k = 0; k < nrows - 1; ++k) solve(k, rows + static_cast<size_t>(k) * row_size);
+  };
+  EXPECT_THROW(BridgeTable(bridge, key.volume_min, key.volume_max, key.surface_tension,
+                           key.nvolumes, key.nseparations, lose_one),
+               std::runtime_error);
 }

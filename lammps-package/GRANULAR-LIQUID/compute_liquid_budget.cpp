@@ -25,8 +25,21 @@
 
 using namespace LAMMPS_NS;
 
-// total = particles + bridges + walls + removed - added: constant while liquid is only moved
-enum { PARTICLES, BRIDGES, WALLS, TOTAL, REMOVED, ADDED, NBUDGET };
+// total = particles + bridges + walls + removed - added + to_walls + evaporated - sprayed:
+// constant while liquid is only moved (the columns after the first six were appended so that
+// the indices of the older ones stay valid)
+enum {
+  PARTICLES,
+  BRIDGES,
+  WALLS,
+  TOTAL,
+  REMOVED,
+  ADDED,
+  SPRAYED,
+  SPRAY_TO_WALLS,
+  EVAPORATED,
+  NBUDGET
+};
 
 /* ---------------------------------------------------------------------- */
 
@@ -139,15 +152,21 @@ void ComputeLiquidBudget::compute_vector()
       budget[WALLS] += held;
   }
   // the ledger books what left with particles and what was added after the start
+  // and what the spray nozzles gave out, what of it met no particle, what evaporated
   budget[REMOVED] = budget[ADDED] = 0.0;
+  budget[SPRAYED] = budget[SPRAY_TO_WALLS] = budget[EVAPORATED] = 0.0;
   auto *ledger = FixLiquidLedger::find(lmp, false);
   if (ledger) {
-    budget[REMOVED] =
-        ledger->total(FixLiquidLedger::REMOVED) + ledger->total(FixLiquidLedger::LOST);
-    budget[ADDED] = ledger->total(FixLiquidLedger::ADDED);
+    double accounts[FixLiquidLedger::NACCOUNTS];
+    ledger->totals(accounts);
+    budget[REMOVED] = accounts[FixLiquidLedger::REMOVED] + accounts[FixLiquidLedger::LOST];
+    budget[ADDED] = accounts[FixLiquidLedger::ADDED];
+    budget[SPRAYED] = accounts[FixLiquidLedger::SPRAYED];
+    budget[SPRAY_TO_WALLS] = accounts[FixLiquidLedger::SPRAY_TO_WALL];
+    budget[EVAPORATED] = accounts[FixLiquidLedger::EVAPORATED];
   }
-  budget[TOTAL] =
-      budget[PARTICLES] + budget[BRIDGES] + budget[WALLS] + budget[REMOVED] - budget[ADDED];
+  budget[TOTAL] = budget[PARTICLES] + budget[BRIDGES] + budget[WALLS] + budget[REMOVED] -
+      budget[ADDED] + budget[SPRAY_TO_WALLS] + budget[EVAPORATED] - budget[SPRAYED];
   vector = budget;
 }
 

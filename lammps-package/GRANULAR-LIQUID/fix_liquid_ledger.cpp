@@ -16,11 +16,14 @@
 #include "update.h"
 
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
 static constexpr char LEDGER_ID[] = "LIQUID_LEDGER";
-static constexpr int LEDGER_VERSION = 2;
+static constexpr int LEDGER_VERSION = 3;
+// version 2 (before the spray and evaporation accounts) held the first six accounts
+static constexpr int LEDGER_V2_ACCOUNTS = 6;
 
 /* ---------------------------------------------------------------------- */
 
@@ -48,6 +51,19 @@ double FixLiquidLedger::total(Account account)
   double parts[2] = {accounts[account].sum, accounts[account].compensation}, parts_all[2];
   MPI_Allreduce(parts, parts_all, 2, MPI_DOUBLE, MPI_SUM, world);
   return parts_all[0] + parts_all[1];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLiquidLedger::totals(double *out)
+{
+  double parts[2 * NACCOUNTS], parts_all[2 * NACCOUNTS];
+  for (int a = 0; a < NACCOUNTS; ++a) {
+    parts[2 * a] = accounts[a].sum;
+    parts[2 * a + 1] = accounts[a].compensation;
+  }
+  MPI_Allreduce(parts, parts_all, 2 * NACCOUNTS, MPI_DOUBLE, MPI_SUM, world);
+  for (int a = 0; a < NACCOUNTS; ++a) out[a] = parts_all[2 * a] + parts_all[2 * a + 1];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -84,18 +100,24 @@ void FixLiquidLedger::write_restart(FILE *fp)
 
 void FixLiquidLedger::restart(char *buf)
 {
-  double values[2 + 2 * NACCOUNTS];
-  memcpy(values, buf, sizeof(values));
-  if ((int) values[0] != LEDGER_VERSION || (int) values[1] != NACCOUNTS)
+  double header[2];
+  memcpy(header, buf, sizeof(header));
+  const int version = (int) header[0], naccounts = (int) header[1];
+  const bool known = (version == LEDGER_VERSION && naccounts == NACCOUNTS) ||
+      (version == 2 && naccounts == LEDGER_V2_ACCOUNTS);
+  if (!known)
     error->all(FLERR,
                "Fix LIQUID_LEDGER: the restart file holds the liquid ledger of version {} with {} "
                "accounts; "
-               "this build reads version {} with {}",
-               (int) values[0], (int) values[1], LEDGER_VERSION, (int) NACCOUNTS);
-  for (int a = 0; a < NACCOUNTS; ++a) {
+               "this build reads version {} with {} (and version 2 with {})",
+               version, naccounts, LEDGER_VERSION, (int) NACCOUNTS, LEDGER_V2_ACCOUNTS);
+  std::vector<double> values(2 * naccounts);
+  memcpy(values.data(), buf + sizeof(header), sizeof(double) * values.size());
+  // accounts missing from an older file start at zero
+  for (int a = 0; a < naccounts; ++a) {
     if (comm->me == 0) {
-      accounts[a].add(values[2 + 2 * a]);
-      accounts[a].add(values[3 + 2 * a]);
+      accounts[a].add(values[2 * a]);
+      accounts[a].add(values[2 * a + 1]);
     }
   }
   restored = true;

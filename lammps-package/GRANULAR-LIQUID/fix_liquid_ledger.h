@@ -29,7 +29,9 @@ namespace LAMMPS_NS {
 class FixLiquidLedger : public Fix {
  public:
   // liquid accounts, then the bridge event counters of pair_style granular/liquid (each rank
-  // counts the events of the bridges whose lower atom ID it owns)
+  // counts the events of the bridges whose lower atom ID it owns), then the accounts of the
+  // liquid sources and sinks during a run (appended: restart files of version 2 hold only the
+  // first six)
   enum Account {
     REMOVED,
     LOST,
@@ -37,6 +39,9 @@ class FixLiquidLedger : public Fix {
     BRIDGES_FORMED,
     BRIDGES_RUPTURED,
     BRIDGES_CLIPPED,
+    SPRAYED,          // liquid given out by fix liquid/spray (drops that hit and that missed)
+    SPRAY_TO_WALL,    // the part of it that met no particle (caught by walls, gone)
+    EVAPORATED,       // liquid removed by fix liquid/evaporate
     NACCOUNTS
   };
 
@@ -55,6 +60,8 @@ class FixLiquidLedger : public Fix {
   double local(Account account) const { return accounts[account].value(); }
   // sum over all ranks of one account (collective)
   double total(Account account);
+  // sums over all ranks of every account, out[NACCOUNTS] (one collective)
+  void totals(double *out);
   // true once a run was made or the ledger came from a restart file: liquid given to
   // particles from then on counts as added
   bool started() const;

@@ -76,20 +76,21 @@ void GranularLiquid::fan_direction(const double *axis, const double *e, double a
 }
 
 /* ----------------------------------------------------------------------
-   |o + t d - c|^2 = r^2  ->  t^2 - 2 b t + (|o - c|^2 - r^2) = 0 with b = d.(c - o);
-   entry t = b - sqrt(b^2 - |o - c|^2 + r^2), written as q / (b + sqrt(...)) when b > 0 to
-   keep the digits of a small t far from the nozzle
+   |o + t d - c|^2 = r^2 with b = d.(c - o) and the ray's closest approach h = |(c - o) - b d|:
+   entry t = b - sqrt(r^2 - h^2). h from the perpendicular vector (not |c - o|^2 - b^2) keeps
+   the digits of a small sphere far from the nozzle
 ------------------------------------------------------------------------- */
 
 double GranularLiquid::ray_sphere_entry(const double *origin, const double *dir,
                                         const double *centre, double radius)
 {
   const double oc[3] = {centre[0] - origin[0], centre[1] - origin[1], centre[2] - origin[2]};
+  if (!(oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] > radius * radius))
+    return -1.0;    // the origin lies inside or on the sphere
   const double b = dir[0] * oc[0] + dir[1] * oc[1] + dir[2] * oc[2];
-  const double q = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - radius * radius;
-  if (!(q > 0.0)) return -1.0;    // the origin lies inside or on the sphere
   if (!(b > 0.0)) return -1.0;    // the sphere lies behind the origin
-  const double disc = b * b - q;
+  const double p[3] = {oc[0] - b * dir[0], oc[1] - b * dir[1], oc[2] - b * dir[2]};
+  const double disc = radius * radius - (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
   if (disc < 0.0) return -1.0;    // the ray passes by
-  return q / (b + std::sqrt(disc));
+  return b - std::sqrt(disc);
 }

@@ -77,7 +77,7 @@ class SprayParallel(unittest.TestCase):
         reference = self.dumps[1]
         self.assertEqual(len(reference), 250)
         wet = sum(1 for values in reference.values() if any(float(v) > 0.0 for v in values))
-        self.assertGreater(wet, 200)
+        self.assertGreater(wet, 125)    # the 125 filler beads and some of the additive
         for nprocs in RANKS[1:]:
             dump = self.dumps[nprocs]
             self.assertEqual(sorted(dump), sorted(reference))

@@ -15,12 +15,15 @@ COUNTER = os.environ.get("GRANLIQ_MPICOUNT_LIB", "")
 SHORT, LONG = 100, 300
 
 
-def counts(workdir, name, nprocs, wet, nsteps):
+SPRAY_EVERY = 50
+
+
+def counts(workdir, name, nprocs, wet, nsteps, spray=0):
     prefix = os.path.join(workdir, "count.%s" % name)
     os.environ["GRANLIQ_MPICOUNT_PREFIX"] = prefix
     log = run_lammps("in.collectives", nprocs, workdir, "log.%s" % name,
                      {"data": os.path.join(workdir, "data.collectives"), "wet": wet,
-                      "nsteps": nsteps},
+                      "nsteps": nsteps, "spray": spray},
                      preload=COUNTER)
     per_rank = []
     for rank in range(nprocs):
@@ -44,6 +47,11 @@ class MpiCollectives(unittest.TestCase):
                 cls.per_step[nprocs, wet] = [
                     {k: (b[k] - a[k]) / (LONG - SHORT) for k in a} for a, b in zip(short, long_)]
                 cls.thermo[nprocs, wet] = rows
+        # a spray nozzle acting every SPRAY_EVERY steps and drying every step, on 2 ranks
+        short, _ = counts(cls.tmp.name, "spray_s", 2, 1, SHORT, SPRAY_EVERY)
+        long_, _ = counts(cls.tmp.name, "spray_l", 2, 1, LONG, SPRAY_EVERY)
+        cls.spray_per_step = [
+            {k: (b[k] - a[k]) / (LONG - SHORT) for k in a} for a, b in zip(short, long_)]
 
     @classmethod
     def tearDownClass(cls):
@@ -61,6 +69,18 @@ class MpiCollectives(unittest.TestCase):
                 self.assertLessEqual(wet["collectives"], dry["collectives"],
                                      "%d ranks, rank %d" % (nprocs, rank))
                 self.assertEqual(wet["allgather"] + wet["allgatherv"], 0.0)
+
+    def test_spray_adds_one_allreduce_per_acting_step_and_drying_none(self):
+        acting = (LONG - SHORT) // SPRAY_EVERY
+        for rank in range(2):
+            spray = self.spray_per_step[rank]
+            wet = self.per_step[2, 1][rank]
+            print("2 ranks, rank %d: collectives per step with spray every %d and drying %.3f, "
+                  "without %.3f" % (rank, SPRAY_EVERY, spray["collectives"], wet["collectives"]))
+            self.assertAlmostEqual(spray["collectives"] - wet["collectives"],
+                                   acting / (LONG - SHORT), places=9)
+            self.assertAlmostEqual(spray["allreduce"] - wet["allreduce"],
+                                   acting / (LONG - SHORT), places=9)
 
     def test_bridges_form_and_rupture(self):
         for nprocs in (2, 4):

@@ -41,8 +41,7 @@ FixLiquidEvaporate::FixLiquidEvaporate(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix liquid/evaporate", error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery <= 0)
-    error->all(FLERR, 3, "Fix liquid/evaporate: N (act every N steps) must be > 0, got {}",
-               arg[3]);
+    error->all(FLERR, 3, "Fix liquid/evaporate: N (act every N steps) must be > 0, got {}", arg[3]);
   rate.parse(lmp, arg[4]);
   if (!rate.is_variable() && rate.value < 0.0)
     error->all(FLERR, 4,
@@ -85,7 +84,8 @@ FixLiquidEvaporate::FixLiquidEvaporate(LAMMPS *lmp, int narg, char **arg) :
   scalar_flag = 1;
   global_freq = 1;
   extscalar = 1;
-  dynamic_group_allow = 1;}
+  dynamic_group_allow = 1;
+}
 
 /* ----------------------------------------------------------------------
    the ledger is a fix too: created once this fix is in the fix list

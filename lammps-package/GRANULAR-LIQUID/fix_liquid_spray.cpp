@@ -109,8 +109,8 @@ FixLiquidSpray::FixLiquidSpray(LAMMPS *lmp, int narg, char **arg) :
       need(3);
       for (int d = 0; d < 3; ++d) direction[d].parse(lmp, arg[iarg + 1 + d]);
       if (!direction[0].is_variable() && !direction[1].is_variable() &&
-          !direction[2].is_variable() && direction[0].value == 0.0 &&
-          direction[1].value == 0.0 && direction[2].value == 0.0)
+          !direction[2].is_variable() && direction[0].value == 0.0 && direction[1].value == 0.0 &&
+          direction[2].value == 0.0)
         error->all(FLERR, iarg + 1, "Fix liquid/spray: direction must not be the zero vector");
       have_direction = true;
       iarg += 4;
@@ -181,7 +181,8 @@ FixLiquidSpray::FixLiquidSpray(LAMMPS *lmp, int narg, char **arg) :
     double e[3] = {fan_vector[0] - dot * a[0], fan_vector[1] - dot * a[1],
                    fan_vector[2] - dot * a[2]};
     if (MathExtra::len3(e) <= 1.0e-6 * MathExtra::len3(fan_vector))
-      error->all(FLERR, "Fix liquid/spray: the fan vector must not be zero or parallel to direction");
+      error->all(FLERR,
+                 "Fix liquid/spray: the fan vector must not be zero or parallel to direction");
   }
 
   vector_flag = 1;

@@ -12,10 +12,10 @@ import unittest
 from granliq_testing import HERE, run_lammps as run_deck, write_sphere_data
 
 # columns of the global file (after the step): three compute rsd blocks of 9, then
-# liquid/occupancy (3), liquid/fraction (3), liquid/budget (6)
+# liquid/occupancy (3), liquid/fraction (3), liquid/budget (9)
 RSD_BLOCK = 9
 RSD_LIQUID_COLUMNS = (6, 7)    # mean and standard deviation of the sample loading
-NGLOBAL = 3 * RSD_BLOCK + 3 + 3 + 6
+NGLOBAL = 3 * RSD_BLOCK + 3 + 3 + 9
 
 
 def exact_global_columns():
@@ -109,7 +109,7 @@ class ComputeInvariance(unittest.TestCase):
             self.assertGreater(values[27], 0.0)    # occupancy of the additive: its caps
             self.assertLess(values[27], 0.5)
             # budget: particles and bridges hold the liquid (no walls), and it is conserved
-            budget = values[33:39]
+            budget = values[33:42]
             in_bridges = float(self.bridges[step][1])    # compute pair granular/liquid
             if in_bridges > 0.0:
                 self.assertAlmostEqual(budget[1] / in_bridges, 1.0, places=12)
@@ -120,6 +120,8 @@ class ComputeInvariance(unittest.TestCase):
             # nothing removed with particles, nothing added after the start
             self.assertEqual(budget[4], 0.0)
             self.assertEqual(budget[5], 0.0)
+            # no spray, no drying
+            self.assertEqual(budget[6:9], [0.0, 0.0, 0.0])
             first = [float(v) for v in self.reference[0]]
             self.assertAlmostEqual(budget[3] / first[36], 1.0, places=13)
             # liquid/fraction: the additive holds its 2e-12 m^3 caps, of all liquid in the box

@@ -23,6 +23,7 @@
 #include "pair_granular_liquid.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
@@ -328,12 +329,15 @@ void FixLiquidSpray::end_of_step()
   }
 
   // own atoms that a ray of the pattern can reach: within half_angle + their angular radius
-  // of the axis (and within their radius of the fan's plane)
+  // of the axis (and within their radius of the fan's plane), sorted by their distance from
+  // the nozzle minus their radius (a lower bound of any ray's entry parameter), so that a
+  // ray's search stops at the first candidate that cannot come before its best hit
   double **x = atom->x;
   double *radius = atom->radius;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   candidates.clear();
+  near_bound.clear();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double w[3] = {x[i][0] - origin[0], x[i][1] - origin[1], x[i][2] - origin[2]};
@@ -343,9 +347,16 @@ void FixLiquidSpray::end_of_step()
     const double c = std::max(-1.0, std::min(1.0, MathExtra::dot3(w, axis) / len));
     if (std::acos(c) > half_angle + std::asin(radius[i] / len)) continue;
     candidates.push_back(i);
+    near_bound.push_back(len - radius[i]);
   }
+  order.resize(candidates.size());
+  for (std::size_t m = 0; m < order.size(); ++m) order[m] = static_cast<int>(m);
+  std::sort(order.begin(), order.end(), [this](int a, int b) {
+    return near_bound[a] < near_bound[b] || (near_bound[a] == near_bound[b] && a < b);
+  });
 
-  // first hit per ray among the own atoms, then among all ranks' (one collective)
+  // first hit per ray among the own atoms, then among all ranks' (one collective); the
+  // result (smallest t, equal t to the lower ID) does not depend on the search order
   best_local.assign(2 * (size_t) nrays, 0.0);
   best_index.assign(nrays, -1);
   tagint *tag = atom->tag;
@@ -354,7 +365,9 @@ void FixLiquidSpray::end_of_step()
     double tbest = NO_HIT;
     tagint tagbest = 0;
     int ibest = -1;
-    for (int i : candidates) {
+    for (int m : order) {
+      if (near_bound[m] > tbest) break;
+      const int i = candidates[m];
       const double t = GL::ray_sphere_entry(origin, dir, x[i], radius[i]);
       if (t < 0.0) continue;
       if (t < tbest || (t == tbest && tag[i] < tagbest)) {

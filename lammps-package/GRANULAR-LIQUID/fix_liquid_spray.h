@@ -73,8 +73,8 @@ class FixLiquidSpray : public Fix {
   class PairGranularLiquid *pair;
   class AtomVecSphereLiquid *avec;
   std::unique_ptr<GranularLiquid::FibonacciLattice> lattice;
-  std::vector<int> scratch_indices, candidates;
-  std::vector<double> scratch_weights, rays, best_local, best_global;
+  std::vector<int> scratch_indices, candidates, order;
+  std::vector<double> scratch_weights, rays, best_local, best_global, near_bound;
   std::vector<int> best_index;
   MPI_Datatype pair_type;
   MPI_Op min_op;

@@ -316,7 +316,7 @@ void FixLiquidSpray::end_of_step()
   // the rays of this step: the same on every rank (counter-based stream)
   const int nrays = static_cast<int>(n);
   rays.resize(3 * (size_t) nrays);
-  const double cos_alpha = std::cos(half_angle);
+  const double cos_alpha = std::cos(half_angle), sin_alpha = std::sin(half_angle);
   for (int j = 0; j < nrays; ++j) {
     double *dir = &rays[3 * (size_t) j];
     if (pattern == CONE) {
@@ -344,8 +344,10 @@ void FixLiquidSpray::end_of_step()
     const double len = MathExtra::len3(w);
     if (len <= radius[i]) continue;    // the nozzle lies inside the particle
     if (pattern == FAN && std::fabs(MathExtra::dot3(w, fan_normal)) > radius[i]) continue;
-    const double c = std::max(-1.0, std::min(1.0, MathExtra::dot3(w, axis) / len));
-    if (std::acos(c) > half_angle + std::asin(radius[i] / len)) continue;
+    // angle to the axis <= alpha + delta with sin delta = r / len, compared as cosines
+    // (alpha, delta <= 90 deg: alpha + delta <= 180 deg, where the cosine is monotonic)
+    const double sd = radius[i] / len, cd = std::sqrt(1.0 - sd * sd);
+    if (MathExtra::dot3(w, axis) < len * (cos_alpha * cd - sin_alpha * sd)) continue;
     candidates.push_back(i);
     near_bound.push_back(len - radius[i]);
   }

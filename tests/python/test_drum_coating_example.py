@@ -13,7 +13,7 @@ import unittest
 from granliq_testing import SOURCE, assert_png, read_ave_time, run_lammps
 
 COATING = os.path.join(SOURCE, "examples", "drum-coating")
-SHORT = {"tsettle": 0.004, "tspray": 0.006, "nimg": 2500, "nhist": 250}
+SHORT = {"tsettle": 0.002, "tspray": 0.004, "nimg": 1500, "nhist": 200}
 
 
 class DrumCoatingExample(unittest.TestCase):

@@ -104,7 +104,8 @@ def main():
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
     for name, hist, style in (("film (N' = 1)", film, "--"), ("lattice (N' = 151)", lattice, "-")):
         t = hist["v_time"]
-        axes[0, 0].plot(t, hist["c_cv[1]"], style, label=name)
+        wet = hist["c_cv[2]"] > 0.0    # CV is defined once there is liquid
+        axes[0, 0].plot(t[wet], hist["c_cv[1]"][wet], style, label=name)
         axes[0, 1].plot(t, 100 * hist["c_occupancy"], style, label=name)
         total = hist["v_total"]
         axes[1, 0].plot(t, (total - total[0]) / max(abs(hist["c_budget[7]"]).max(), 1e-300), style,
@@ -113,9 +114,9 @@ def main():
         axes[1, 1].plot(t, hist["c_budget[1]"] + hist["c_budget[2]"], style,
                         label="on beads + bridges, " + name)
         axes[1, 1].plot(t, hist["c_budget[9]"], style, label="evaporated, " + name)
-        print("%s: CV %.4f -> %.4f, occupancy %.4f, sprayed %.4g m^3 (to walls %.4g), "
+        print("%s: CV %.4f (first wet row) -> %.4f, occupancy %.4f, sprayed %.4g m^3 (to walls %.4g), "
               "evaporated %.4g, budget drift %.3g of the sprayed" %
-              (name, hist["c_cv[1]"][0], hist["c_cv[1]"][-1], hist["c_occupancy"][-1],
+              (name, hist["c_cv[1]"][wet][0] if wet.any() else 0.0, hist["c_cv[1]"][-1], hist["c_occupancy"][-1],
                hist["c_budget[7]"][-1], hist["c_budget[8]"][-1], hist["c_budget[9]"][-1],
                abs(total - total[0]).max() / max(hist["c_budget[7]"][-1], 1e-300)))
     axes[0, 0].set_ylabel("CV of the liquid loading between beads")

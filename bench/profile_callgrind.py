@@ -33,6 +33,9 @@ FUNCS = {
     "check_contact": r"LAMMPS_NS::Granular_NS::GranularModel::check_contact\(\)",
     "capillary": r"LAMMPS_NS::PairGranularLiquid::capillary_force\(",
     "mikami": r"GranularLiquid::mikami_pp_fstar\(",
+    "viscous": r"LAMMPS_NS::PairGranularLiquid::add_viscous_force\(",
+    "viscous_normal": r"GranularLiquid::viscous_normal_force\(",
+    "viscous_tangential": r"GranularLiquid::viscous_tangential_coefficient\(",
     "process_events": r"LAMMPS_NS::PairGranularLiquid::process_events\(\)",
     "gather": r"LAMMPS_NS::PairGranularLiquid::gather\(",
     "allgather": r"PMPI_Allgather ",
@@ -125,20 +128,20 @@ def main():
         rows.append(row)
     print("| variant | neighbors / atom | Ir / particle-step | pair incl. | pair self | "
           "dry model | check_contact | capillary force (calls/step, Ir/call) | "
-          "process_events | MPI_Allgather | is_master_copy |")
-    print("|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|")
+          "viscous force | process_events | MPI_Allgather | is_master_copy |")
+    print("|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|")
     for r in rows:
         ps = r["atoms"] * r["steps"]
         f = lambda v: "%.0f" % (v / ps)
         cap = r["inclusive"].get("capillary", 0)
         ncap = r["capillary_calls"]
-        print("| %s | %.2f | %.0f | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        print("| %s | %.2f | %.0f | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["variant"], r["neighbors_per_atom"], r["ir_per_particle_step"],
             f(r["pair_inclusive"]), f(r["pair_self"]),
             f(r["inclusive"].get("calculate_forces", 0)),
             f(r["inclusive"].get("check_contact", 0)),
             ("%s (%.0f, %.0f)" % (f(cap), ncap / r["steps"], cap / ncap)) if ncap else "-",
-            f(r["inclusive"].get("process_events", 0)), f(r["inclusive"].get("allgather", 0)),
+            f(r["inclusive"].get("viscous", 0)), f(r["inclusive"].get("process_events", 0)), f(r["inclusive"].get("allgather", 0)),
             f(r["inclusive"].get("is_master_copy", 0))))
     print("(all Ir columns: instructions per particle-step; pair self = the force loops "
           "themselves, passes 1 and 2, without the functions they call)")

@@ -7,6 +7,7 @@ One invocation runs, on the same machine and with interleaved repetitions
     dry      pair_style granular (same Hertz/Mindlin/SDS law), no liquid
     empty    pair_style granular/liquid, N' = 1, no liquid anywhere
     film     pair_style granular/liquid, N' = 1 (film model), 5 wt.% water on the filler
+    visc     film with the viscous force of every bridge (viscosity 0.1 Pa s, min_gap 1 um)
     latN     pair_style granular/liquid, lattice with N' = N points on every particle
 
 on the cases
@@ -48,14 +49,17 @@ def variant_spec(name):
         return {"style": "liquid", "npoints": 1, "wetting": "film", "liquid": 0}
     if name == "film":
         return {"style": "liquid", "npoints": 1, "wetting": "film", "liquid": 1}
+    if name == "visc":
+        return {"style": "liquid", "npoints": 1, "wetting": "film", "liquid": 1,
+                "viscous": 0.1}
     match = re.fullmatch(r"lat(\d+)", name)
     if match and int(match.group(1)) > 1:
         return {"style": "liquid", "npoints": int(match.group(1)), "wetting": "lattice",
                 "liquid": 1}
-    raise ValueError("unknown variant %r (dry, empty, film, latN)" % name)
+    raise ValueError("unknown variant %r (dry, empty, film, visc, latN)" % name)
 
 
-ALL_VARIANTS = ["dry", "empty", "film", "lat75", "lat151", "lat301", "lat1001"]
+ALL_VARIANTS = ["dry", "empty", "film", "visc", "lat75", "lat151", "lat301", "lat1001"]
 
 # case parameters: full run and --quick smoke run
 CASES = {
@@ -74,17 +78,19 @@ QUICK = {
     "bed8k": {"n": 5, "nsettle": 2000, "nwarm": 50, "nsteps": 300},
 }
 
-# targets of issue 8: (label, case, numerator, denominator, limit, kind)
+# targets of issues 8 and 17 (viscous): (label, case, numerator, denominator, limit, kind)
 # kind "ratio": cost ratio <= limit; "speedup": t(1 rank) / t(2 ranks) >= limit
 TARGETS = [
     ("film / dry (settled bed)", "bed", ("film", 1), ("dry", 1), 1.3, "ratio"),
     ("empty granular/liquid / dry (settled bed)", "bed", ("empty", 1), ("dry", 1), 1.05, "ratio"),
     ("lattice N'=151 / film (settled bed)", "bed", ("lat151", 1), ("film", 1), 1.5, "ratio"),
     ("lattice N'=1001 / film (settled bed)", "bed", ("lat1001", 1), ("film", 1), 3.0, "ratio"),
+    ("viscous film / film (settled bed)", "bed", ("visc", 1), ("film", 1), 1.05, "ratio"),
     ("film / dry (drum)", "drum", ("film", 1), ("dry", 1), 1.3, "ratio"),
     ("empty granular/liquid / dry (drum)", "drum", ("empty", 1), ("dry", 1), 1.05, "ratio"),
     ("lattice N'=151 / film (drum)", "drum", ("lat151", 1), ("film", 1), 1.5, "ratio"),
     ("lattice N'=1001 / film (drum)", "drum", ("lat1001", 1), ("film", 1), 3.0, "ratio"),
+    ("viscous film / film (drum)", "drum", ("visc", 1), ("film", 1), 1.05, "ratio"),
     ("2 ranks / 1 rank speed-up, film (8192 beads)", "bed8k", ("film", 2), ("film", 1), 1.7,
      "speedup"),
     ("2 ranks / 1 rank speed-up, dry (8192 beads)", "bed8k", ("dry", 2), ("dry", 1), 1.7,

@@ -74,6 +74,13 @@ const Choices DROP_MODES = {{"approx", static_cast<int>(GL::DropShapeMode::PAPER
                             {"exact", static_cast<int>(GL::DropShapeMode::EXACT)}};
 const Choices WETTINGS = {{"film", LiquidBridgeSettings::WETTING_FILM},
                           {"lattice", LiquidBridgeSettings::WETTING_LATTICE}};
+const Choices VISCOUS_VOLUMES = {
+    {"finite", static_cast<int>(GL::ViscousBridgeVolume::FINITE)},
+    {"unbounded", static_cast<int>(GL::ViscousBridgeVolume::UNBOUNDED)}};
+const Choices VISCOUS_TANGENTIAL_LAWS = {
+    {"goldman", static_cast<int>(GL::ViscousTangentialLaw::GOLDMAN_REDUCED_RADIUS)},
+    {"jeffrey_onishi", static_cast<int>(GL::ViscousTangentialLaw::JEFFREY_ONISHI)}};
+const Choices YES_NO = {{"yes", 1}, {"no", 0}};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -117,6 +124,9 @@ std::string LiquidBridgeSettings::law_differences(const LiquidBridgeSettings &o)
   differ(surface_tension != o.surface_tension, "surface_tension");
   differ(viscosity != o.viscosity, "viscosity");
   differ(min_gap != o.min_gap, "min_gap");
+  differ(viscous_volume != o.viscous_volume, "viscous_volume");
+  differ(viscous_tangential != o.viscous_tangential, "viscous_tangential");
+  differ(viscous_overlap != o.viscous_overlap, "viscous_overlap");
   return names;
 }
 
@@ -124,9 +134,18 @@ std::string LiquidBridgeSettings::law_differences(const LiquidBridgeSettings &o)
 
 void LiquidBridgeSettings::pack_restart(int *ints, double *doubles) const
 {
-  const int int_values[RESTART_INTS] = {
-      set,           wet,       force_law, mikami_coefficients, angle_combination, rupture_law,
-      transfer_rule, drop_mode, wetting};
+  const int int_values[RESTART_INTS] = {set,
+                                        wet,
+                                        force_law,
+                                        mikami_coefficients,
+                                        angle_combination,
+                                        rupture_law,
+                                        transfer_rule,
+                                        drop_mode,
+                                        wetting,
+                                        viscous_volume,
+                                        viscous_tangential,
+                                        viscous_overlap};
   const double double_values[RESTART_DOUBLES] = {surface_tension, theta_i,   theta_j,
                                                  max_volume,      viscosity, min_gap};
   for (int m = 0; m < RESTART_INTS; ++m) ints[m] = int_values[m];
@@ -146,6 +165,9 @@ void LiquidBridgeSettings::unpack_restart(const int *ints, const double *doubles
   transfer_rule = ints[6];
   drop_mode = ints[7];
   wetting = ints[8];
+  viscous_volume = ints[9];
+  viscous_tangential = ints[10];
+  viscous_overlap = ints[11];
   surface_tension = doubles[0];
   theta_i = doubles[1];
   theta_j = doubles[2];
@@ -172,6 +194,9 @@ int LAMMPS_NS::parse_liquid_settings(LAMMPS *lmp, const std::string &who, int na
   bp.transfer_rule = LiquidBridgeSettings::TRANSFER_NECK;
   bp.drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
   bp.wetting = LiquidBridgeSettings::WETTING_DEFAULT;
+  bp.viscous_volume = static_cast<int>(GL::ViscousBridgeVolume::FINITE);
+  bp.viscous_tangential = static_cast<int>(GL::ViscousTangentialLaw::GOLDMAN_REDUCED_RADIUS);
+  bp.viscous_overlap = 1;
   bp.surface_tension = -1.0;
   bp.theta_i = bp.theta_j = -1.0;
   bp.max_volume = -1.0;
@@ -264,6 +289,15 @@ int LAMMPS_NS::parse_liquid_settings(LAMMPS *lmp, const std::string &who, int na
     } else if (kw == "wetting") {
       choice = &bp.wetting;
       choices = &WETTINGS;
+    } else if (kw == "viscous_volume") {
+      choice = &bp.viscous_volume;
+      choices = &VISCOUS_VOLUMES;
+    } else if (kw == "viscous_tangential") {
+      choice = &bp.viscous_tangential;
+      choices = &VISCOUS_TANGENTIAL_LAWS;
+    } else if (kw == "viscous_overlap") {
+      choice = &bp.viscous_overlap;
+      choices = &YES_NO;
     }
     if (choice) {
       if (iarg + 2 > narg) error->all(FLERR, "{}: missing argument", what);

@@ -14,6 +14,7 @@
 #define LMP_GRANULAR_LIQUID_SETTINGS_H
 
 #include "liquid_bridge_laws.h"
+#include "liquid_viscous.h"
 
 #include <functional>
 #include <string>
@@ -38,6 +39,9 @@ struct LiquidBridgeSettings {
   int transfer_rule;          // GranularLiquid::TransferRule or TRANSFER_NECK
   int drop_mode;              // GranularLiquid::DropShapeMode
   int wetting;                // WETTING_*: film or lattice for the first type
+  int viscous_volume;         // GranularLiquid::ViscousBridgeVolume (finite-bridge factor)
+  int viscous_tangential;     // GranularLiquid::ViscousTangentialLaw
+  int viscous_overlap;        // 1: normal lubrication also while the bodies overlap
   double surface_tension;     // gamma (force/length)
   double theta_i, theta_j;    // contact angles of the two surfaces (radians)
   double max_volume;          // largest bridge the neighbor cutoff must cover (< 0: auto)
@@ -45,6 +49,13 @@ struct LiquidBridgeSettings {
   double min_gap;             // smallest gap of the lubrication film (roughness scale)
 
   GranularLiquid::BridgeLawOptions law_options() const;
+  GranularLiquid::ViscousOptions viscous_options() const
+  {
+    GranularLiquid::ViscousOptions options;
+    options.volume_correction = static_cast<GranularLiquid::ViscousBridgeVolume>(viscous_volume);
+    options.tangential_law = static_cast<GranularLiquid::ViscousTangentialLaw>(viscous_tangential);
+    return options;
+  }
   bool uses_tables() const
   {
     return force_law == FORCE_YOUNG_LAPLACE || rupture_law == RUPTURE_EXACT ||
@@ -57,8 +68,8 @@ struct LiquidBridgeSettings {
 
   // restart record: the int members, then the double members, each in the order declared
   // above; a change of members or order needs a new RESTART_VERSION
-  static constexpr int RESTART_VERSION = 2;
-  static constexpr int RESTART_INTS = 9;
+  static constexpr int RESTART_VERSION = 3;
+  static constexpr int RESTART_INTS = 12;
   static constexpr int RESTART_DOUBLES = 6;
   void pack_restart(int *ints, double *doubles) const;
   void unpack_restart(const int *ints, const double *doubles);

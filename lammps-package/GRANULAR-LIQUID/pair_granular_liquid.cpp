@@ -858,7 +858,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
         if (bp.viscosity > 0.0)
           add_viscous_force(bp, i, j, dx, rinv, vbridge, fpair, torque[i],
-                            (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj);
+                            (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
+                            contact && !bp.viscous_overlap);
         // where the partner is, should it leave the simulation before the next step
         const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
         double *n_lo_hi = history + granular_history + SLOT_NX;
@@ -892,15 +893,16 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 /* ----------------------------------------------------------------------
    viscous force of the bridge of pair i, j (dx = x_i - x_j, rinv = 1/|dx|): the normal
    lubrication force opposing dh/dt and the tangential one opposing the slip of the surfaces
-   at the contact point, with their torques (liquid_viscous.h); added to the force on i
+   at the contact point, with their torques (liquid_viscous.h); added to the force on i;
+   skip_normal: without the normal part (in overlap with viscous_overlap no)
 ------------------------------------------------------------------------- */
 
 void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j, const double *dx,
                                            double rinv, double volume, double *fpair,
-                                           double *torque_i, double *torque_j,
-                                           double factor_lj) const
+                                           double *torque_i, double *torque_j, double factor_lj,
+                                           bool skip_normal) const
 {
-  const GL::ViscousOptions options;
+  const GL::ViscousOptions options = bp.viscous_options();
   double **v = atom->v, **omega = atom->omega;
   const double ri = atom->radius[i], rj = atom->radius[j];
   const double n[3] = {-dx[0] * rinv, -dx[1] * rinv, -dx[2] * rinv};    // from i to j
@@ -914,8 +916,10 @@ void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j,
   // dh/dt = (v_j - v_i) . n
   const double dhdt =
       -((v[i][0] - v[j][0]) * n[0] + (v[i][1] - v[j][1]) * n[1] + (v[i][2] - v[j][2]) * n[2]);
-  const double fn =
-      GL::viscous_normal_force(options, gap, dhdt, volume, bp.viscosity, bp.min_gap, ri, rj);
+  // viscous_overlap no: no normal lubrication while the bodies overlap
+  const double fn = skip_normal
+      ? 0.0
+      : GL::viscous_normal_force(options, gap, dhdt, volume, bp.viscosity, bp.min_gap, ri, rj);
   for (int d = 0; d < 3; ++d) fpair[d] += fn * n[d];
 
   double vt[3];

@@ -114,6 +114,11 @@ void WallLiquidBridges::parse(LAMMPS *lmp, const std::string &who, int narg, cha
                  "bridge returns to the particle, see wall_liquid; drops follow the particle's "
                  "pair_coeff)",
                  who, kw);
+    if (kw == "viscous_tangential")
+      error->all(FLERR, i,
+                 "{} liquid: keyword viscous_tangential does not apply to walls (both laws "
+                 "reduce to Goldman, Cox & Brenner's sphere-plane coefficient there)",
+                 who);
     if (kw == "wall_cap_angle") {
       if (i + 2 > narg) error->all(FLERR, "{} liquid wall_cap_angle: missing argument", who);
       const double degrees = utils::numeric(FLERR, arg[i + 1], false, lmp);
@@ -284,7 +289,7 @@ bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool 
     }
     if (settings.viscosity > 0.0)
       add_viscous_force(r - radius, volume, radius, liq + SLOT_NX, vi, model->vj, omegai, forces,
-                        torque_i);
+                        torque_i, contact && !settings.viscous_overlap);
   }
   return true;
 }
@@ -296,18 +301,21 @@ bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool 
 
 void WallLiquidBridges::add_viscous_force(double gap, double volume, double radius, const double *n,
                                           const double *vi, const double *v_wall,
-                                          const double *omegai, double *forces,
-                                          double *torque_i) const
+                                          const double *omegai, double *forces, double *torque_i,
+                                          bool skip_normal) const
 {
-  const GranularLiquid::ViscousOptions options;
+  const GranularLiquid::ViscousOptions options = settings.viscous_options();
   double w_n[3], vrel[3];
   MathExtra::cross3(omegai, n, w_n);
   for (int d = 0; d < 3; ++d) vrel[d] = vi[d] - v_wall[d] + radius * w_n[d];
   // dh/dt = (v_wall - v_i) . n
   const double dhdt =
       -((vi[0] - v_wall[0]) * n[0] + (vi[1] - v_wall[1]) * n[1] + (vi[2] - v_wall[2]) * n[2]);
-  const double fn = GranularLiquid::viscous_normal_force_wall(
-      options, gap, dhdt, volume, settings.viscosity, settings.min_gap, radius);
+  // viscous_overlap no: no normal lubrication while the bodies overlap
+  const double fn = skip_normal
+      ? 0.0
+      : GranularLiquid::viscous_normal_force_wall(options, gap, dhdt, volume, settings.viscosity,
+                                                  settings.min_gap, radius);
   const double vn = MathExtra::dot3(vrel, n);
   double vt[3];
   for (int d = 0; d < 3; ++d) vt[d] = vrel[d] - vn * n[d];

@@ -68,10 +68,11 @@ class WallLiquidBridges {
   bool contact_forces(Granular_NS::GranularModel *model, bool contact, bool history_update,
                       int dry_history, double r, double meff, double *vi, double *omegai,
                       double *torque_i, double radius, int type, double *forces) const;
-  // the viscous force of the bridge (settings.viscosity > 0), added to forces and torque_i
+  // the viscous force of the bridge (settings.viscosity > 0), added to forces and torque_i;
+  // skip_normal: without the normal part (in overlap with viscous_overlap no)
   void add_viscous_force(double gap, double volume, double radius, const double *n,
                          const double *vi, const double *v_wall, const double *omegai,
-                         double *forces, double *torque_i) const;
+                         double *forces, double *torque_i, bool skip_normal) const;
   // the row of the per-atom contacts array of fix wall/gran for that contact
   static void store_contact(double *row, const double *xi, const Granular_NS::GranularModel *model,
                             double radius, const double *forces, bool contact);

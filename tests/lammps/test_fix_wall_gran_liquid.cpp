@@ -299,6 +299,10 @@ TEST_F(WallLiquidTest, BadInputGivesClearErrors)
                command(wall + law + " transfer half"););
   TEST_FAILURE(".*liquid: keyword max_volume does not apply to walls.*",
                command(wall + law + " max_volume 1e-9"););
+  TEST_FAILURE(".*liquid: keyword viscous_tangential does not apply to walls.*",
+               command(wall + law + " viscosity 0.1 min_gap 1e-6 viscous_tangential goldman"););
+  TEST_FAILURE(".*viscous_overlap: unknown value 1: expected one of yes, no.*",
+               command(wall + law + " viscosity 0.1 min_gap 1e-6 viscous_overlap 1"););
   TEST_FAILURE(".*wall_liquid keep: share must be in \\[0, 1\\), got 1.5.*",
                command(wall + law + " wall_liquid keep 1.5"););
   TEST_FAILURE(".*wall_liquid: unknown value some: expected none or keep.*",

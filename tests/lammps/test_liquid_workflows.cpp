@@ -440,6 +440,62 @@ TEST_F(LiquidWorkflowTest, ViscousBridgeForceFollowsTheKernels)
   EXPECT_GE(samples, 5);
 }
 
+// The options of the viscous force reach the pair: viscous_volume unbounded (Reynolds' film)
+// and viscous_tangential jeffrey_onishi (unequal beads: differs from the default), with the
+// same separating, spinning pair as above
+TEST_F(LiquidWorkflowTest, ViscousOptionsReachTheBridgeForce)
+{
+  constexpr double MU = 0.1, S0 = 1.0e-6, SPEED = 0.05, PERIOD = 0.05, GAMMA = 0.0728;
+  make_bridged_pair(0.0);
+  const double v = bridge_volume();
+  ASSERT_GT(v, 0.0);
+  BEGIN_HIDE_OUTPUT();
+  const std::string viscous = " viscosity " + std::to_string(MU) +
+      " min_gap 1.0e-6 viscous_volume unbounded viscous_tangential jeffrey_onishi";
+  command("pair_coeff 1 1 " + DRY +
+          " liquid mikami surface_tension 0.0728 contact_angle 60 transfer radius" + viscous);
+  command("pair_coeff 2 2 " + DRY +
+          " liquid mikami surface_tension 0.0728 contact_angle 0 transfer radius wetting film" +
+          viscous);
+  command("fix spin additive move rotate 0 0 0 0 0 1 " + std::to_string(PERIOD));
+  command("fix pull filler move linear " + std::to_string(SPEED) + " 0 0");
+  command("run 0 post no");
+  END_HIDE_OUTPUT();
+  const double omega = 2.0 * M_PI / PERIOD;
+  GL::BridgeLawOptions capillary;
+  GL::ViscousOptions lubrication;
+  lubrication.volume_correction = GL::ViscousBridgeVolume::UNBOUNDED;
+  lubrication.tangential_law = GL::ViscousTangentialLaw::JEFFREY_ONISHI;
+  const GL::ViscousOptions defaults;
+  int samples = 0;
+  for (int chunk = 0; chunk < 8; ++chunk) {
+    BEGIN_HIDE_OUTPUT();
+    command("run 100 pre no post no");
+    END_HIDE_OUTPUT();
+    ASSERT_EQ(nbridges(), 1.0);
+    const int i = index(1), j = index(2);
+    const double gap = lmp->atom->x[j][0] - lmp->atom->x[i][0] - R_ADDITIVE - R_FILLER;
+    if (!(gap > 0.0)) continue;
+    const double fcap = GL::capillary_force(capillary, gap, v, R_ADDITIVE, R_FILLER,
+                                            60.0 * M_PI / 180.0, 0.0, GAMMA);
+    const double fn = GL::viscous_normal_force(lubrication, gap, SPEED, v, MU, S0, R_ADDITIVE,
+                                               R_FILLER);
+    const double ct =
+        GL::viscous_tangential_coefficient(lubrication, gap, MU, S0, R_ADDITIVE, R_FILLER);
+    // the options change both parts by more than the tolerance
+    EXPECT_GT(fn, 1.01 * GL::viscous_normal_force(defaults, gap, SPEED, v, MU, S0, R_ADDITIVE,
+                                                  R_FILLER));
+    EXPECT_LT(ct, 0.99 * GL::viscous_tangential_coefficient(defaults, gap, MU, S0, R_ADDITIVE,
+                                                            R_FILLER));
+    EXPECT_NEAR(lmp->atom->f[i][0], fcap + fn, 1e-10 * (fcap + fn));
+    EXPECT_NEAR(lmp->atom->f[i][1], -ct * R_ADDITIVE * omega, 1e-10 * ct * R_ADDITIVE * omega);
+    EXPECT_NEAR(lmp->atom->torque[i][2], -R_ADDITIVE * ct * R_ADDITIVE * omega,
+                1e-10 * R_ADDITIVE * ct * R_ADDITIVE * omega);
+    ++samples;
+  }
+  EXPECT_GE(samples, 5);
+}
+
 TEST_F(LiquidWorkflowTest, ViscosityNeedsAMinimumGap)
 {
   make_bridged_pair(0.0);
@@ -450,4 +506,12 @@ TEST_F(LiquidWorkflowTest, ViscosityNeedsAMinimumGap)
                command("pair_coeff 1 1 " + DRY +
                        " liquid mikami surface_tension 0.0728 contact_angle 60 viscosity -1 "
                        "min_gap 1e-6"););
+  const std::string wet = " liquid mikami surface_tension 0.0728 contact_angle 60 viscosity 0.1 "
+                          "min_gap 1e-6 ";
+  TEST_FAILURE(".*viscous_volume.*finite.*unbounded.*",
+               command("pair_coeff 1 1 " + DRY + wet + "viscous_volume infinite"););
+  TEST_FAILURE(".*viscous_tangential.*goldman.*jeffrey_onishi.*",
+               command("pair_coeff 1 1 " + DRY + wet + "viscous_tangential stokes"););
+  TEST_FAILURE(".*viscous_overlap.*yes.*no.*",
+               command("pair_coeff 1 1 " + DRY + wet + "viscous_overlap maybe"););
 }

@@ -49,6 +49,11 @@ def finite_factor(h, c):
     return (1.0 - h / math.sqrt(h * h + c))**2
 
 
+def unbounded_leg_integral(h, c):
+    """Reynolds' film (viscous_volume unbounded): the integral of 1/h"""
+    return math.log(h)
+
+
 class Geometry:
     """Reduced mass and radius, and the Mikami rupture distance at theta = 0 of the deck's
     bridge law (Mikami et al. 1998; model-reference 4.1: S_c = Rh (0.99 + 0.62 theta)
@@ -67,32 +72,34 @@ class Geometry:
     def mu(self, stokes):
         return self.mass * V0 / (6.0 * math.pi * self.radius**2 * stokes)
 
-    def legs(self, volume, h0):
+    def legs(self, volume, h0, unbounded=False):
         """dimensionless integrals of the approach from h0 and of the rebound to S_c, the
-        stretch below s0 included"""
+        stretch below s0 included, and the factor f0 at s0"""
         c = volume / (math.pi * self.radius)
-        f0 = finite_factor(S0, c)
-        return [leg_integral(h, c) - leg_integral(S0, c) + f0
-                for h in (h0, self.rupture(volume))]
+        f0 = 1.0 if unbounded else finite_factor(S0, c)
+        g = unbounded_leg_integral if unbounded else leg_integral
+        return [g(h, c) - g(S0, c) + f0 for h in (h0, self.rupture(volume))], f0
 
-    def prediction(self, mu, volume, h0, scale=1.0):
+    def prediction(self, mu, volume, h0, scale=1.0, overlap=True, unbounded=False):
         """relative speed after rupture (negative: held by the bridge); scale multiplies the
-        lubrication force (sensitivity)"""
-        c = volume / (math.pi * self.radius)
-        f0 = finite_factor(S0, c)
+        lubrication force (sensitivity); overlap: the held film's dashpot acts in contact
+        (viscous_overlap yes); unbounded: no finite-bridge factor"""
         a = scale * 6.0 * math.pi * mu * self.radius**2 / self.mass
-        legs = self.legs(volume, h0)
-        dashpot = DAMP + scale * 6.0 * math.pi * mu * self.radius**2 * f0 / S0
+        legs, f0 = self.legs(volume, h0, unbounded)
+        dashpot = DAMP
+        if overlap:
+            dashpot += scale * 6.0 * math.pi * mu * self.radius**2 * f0 / S0
         beta = dashpot / (2.0 * math.sqrt(K_SPRING * self.mass))
         e_contact = math.exp(-math.pi * beta / math.sqrt(1.0 - beta * beta))
         return e_contact * (V0 - a * legs[0]) - a * legs[1], legs
 
 
-def run_drop(workdir, geometry, mu, h0, nmax=1000000):
-    name = "%s_%.6g" % (geometry, mu)
+def run_drop(workdir, geometry, mu, h0, nmax=1000000, options=""):
+    name = "%s_%.6g_%s" % (geometry, mu, options.replace(" ", "_"))
     log = run_lammps("in.viscous_drop", 1, workdir, name + ".log",
                      {"geometry": geometry, "mu": mu, "s0": S0, "v0": V0, "h0": "%.17g" % h0,
-                      "dt": DT, "k": K_SPRING, "damp": DAMP, "nmax": nmax})
+                      "dt": DT, "k": K_SPRING, "damp": DAMP, "nmax": nmax,
+                      "options": options})
     out = {}
     with open(log) as handle:
         for line in handle:
@@ -109,7 +116,7 @@ class ViscousDrop(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.results = {}
+        cls.results, cls.options = {}, {}
         for name in ("wall", "pair"):
             geom = Geometry(name)
             # the dry rebound (no viscosity) gives the bridge volume, hence S_c; the wet
@@ -119,7 +126,12 @@ class ViscousDrop(unittest.TestCase):
             wet = {st: run_drop(cls.tmp.name, name, geom.mu(st), h0) for st in STOKES}
             held = run_drop(cls.tmp.name, name, geom.mu(0.6 * cls.critical(geom, dry, h0)),
                             h0, nmax=200000)
+            cases = [("viscous_overlap no", STOKES[1]), ("viscous_overlap no", STOKES[3]),
+                     ("viscous_volume unbounded", STOKES[1])]
+            options = {(opt, st): run_drop(cls.tmp.name, name, geom.mu(st), h0, options=opt)
+                       for opt, st in cases}
             cls.results[name] = (geom, dry, h0, wet, held)
+            cls.options[name] = options
 
     @classmethod
     def tearDownClass(cls):
@@ -132,7 +144,7 @@ class ViscousDrop(unittest.TestCase):
     @classmethod
     def critical(cls, geom, dry, h0):
         """Ennis' St_c with ln(h0/h_a) = the integral of one leg"""
-        legs = geom.legs(dry["volume"], h0)
+        legs, _ = geom.legs(dry["volume"], h0)
         return (1.0 + 1.0 / cls.e_dry(dry)) * 0.5 * (legs[0] + legs[1])
 
     def test_dry_rebound_is_the_linear_oscillator(self):
@@ -186,6 +198,35 @@ class ViscousDrop(unittest.TestCase):
             # below St_c the bridge holds the sphere: no rupture, no rebound
             self.assertEqual(held["bridges"], 1.0, name)
             self.assertLess(held["vrel"], 1e-3 * V0, name)
+
+    def test_options_overlap_and_unbounded_bridge(self):
+        """viscous_overlap no: no lubrication while the bodies overlap, so the contact gives
+        e_dry and e_wet/e_dry is Ennis' form itself; viscous_volume unbounded: Reynolds' film
+        without the finite-bridge factor, one leg = 1 + ln(h/s0)"""
+        for name, (geom, dry, h0, wet, _) in self.results.items():
+            e_dry = self.e_dry(dry)
+            for (opt, st), run in self.options[name].items():
+                label = "%s St %g %s" % (name, st, opt)
+                self.assertEqual(run["bridges"], 0.0, label)
+                overlap = opt != "viscous_overlap no"
+                unbounded = opt == "viscous_volume unbounded"
+                expected, _ = geom.prediction(geom.mu(st), run["volume"], h0, overlap=overlap,
+                                              unbounded=unbounded)
+                print("%s: v_after/v0 %.6f, closed form %.6f" % (label, run["vrel"] / V0,
+                                                                  expected / V0))
+                self.assertLess(abs(run["vrel"] - expected), TOLERANCE * V0, label)
+                # and differs from the default by several times the tolerance
+                self.assertGreater(abs(run["vrel"] - wet[st]["vrel"]), 4.0 * TOLERANCE * V0,
+                                   label)
+                legs, _ = geom.legs(run["volume"], h0, unbounded)
+                if unbounded:
+                    self.assertLess(abs(legs[1] - 1.0 - math.log(geom.rupture(run["volume"])
+                                                                 / S0)), 1e-12)
+                else:
+                    st_c = (1.0 + 1.0 / e_dry) * 0.5 * (legs[0] + legs[1])
+                    ratio = run["vrel"] / V0 / e_dry
+                    self.assertLess(abs(ratio - (1.0 - st_c / st)), 2.0 * TOLERANCE / e_dry,
+                                    label)
 
 
 if __name__ == "__main__":

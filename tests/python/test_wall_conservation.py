@@ -1,7 +1,9 @@
 """fix wall/gran/region/liquid conserves liquid: in a rotating drum of about 300 wet and dry
 beads (pair style granular/liquid between them, the drum keeping a share of every ruptured
 wall bridge), particles + pair bridges + wall bridges and reservoir stay constant to 1e-12
-relative over 10^5 steps, on 1 and 2 MPI ranks and across a restart in the middle."""
+relative over 10^5 steps, on 1 and 2 MPI ranks and across a restart in the middle; also with
+the viscous force of a binder on all bridges (viscosity 0.1 Pa s, issue 17), which moves the
+particles differently but leaves the liquid as it is."""
 import os
 import tempfile
 import unittest
@@ -9,6 +11,10 @@ import unittest
 from granliq_testing import HERE, read_thermo, run_lammps as run_deck
 
 NSTEPS = int(os.environ.get("GRANLIQ_CONSERVATION_STEPS", "100000"))
+# the viscous run: the filling and the first 10^4 steps of rotation (bridges to the drum and
+# between beads forming all the time); a shorter run keeps the test's time
+VISCOUS_STEPS = min(20000, NSTEPS)
+VISCOUS = "viscosity 0.1 min_gap 1e-6"
 
 
 def run_lammps(deck, nprocs, workdir, name, **variables):
@@ -59,6 +65,20 @@ class WallConservation(unittest.TestCase):
             self.assertGreater(last["c_pb[1]"], 100, label)
             # the drum took liquid from ruptured bridges (reservoir, or in its bridges again)
             self.assertGreater(max(r["f_drum[3]"] for r in rows), 0.0, label)
+
+    def test_viscous_bridges_conserve_liquid(self):
+        rows = run_lammps("in.wall_drum", 2, self.dir, "viscous", nsteps=VISCOUS_STEPS,
+                          viscous=VISCOUS)
+        reference = self.runs[1][0]["c_budget[4]"]
+        worst = self.assert_conserved(rows, "viscous", reference)
+        print("viscous: largest relative drift %.3g" % worst)
+        last = rows[-1]
+        self.assertEqual(last["Step"], VISCOUS_STEPS)
+        self.assertGreater(last["c_pb[3]"], 100)
+        self.assertGreater(last["f_drum[4]"], 10)
+        # the viscous force acted: the liquid is elsewhere than without it at the same step
+        plain = {row["Step"]: row for row in self.runs[2]}[VISCOUS_STEPS]
+        self.assertNotEqual(last["c_budget[1]"], plain["c_budget[1]"])
 
     def test_restart_in_the_middle_conserves_liquid(self):
         half = NSTEPS // 2

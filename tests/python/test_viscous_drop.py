@@ -191,9 +191,13 @@ class ViscousDrop(unittest.TestCase):
             for (_, high), (_, low) in zip(ratios, ratios[1:]):
                 self.assertLess(low, high, name)
             # linear in 1/St with Ennis' St_c: the model adds only the held film's dashpot
-            # in contact, pi f0 delta_max / (2 s0) ~ 5 % of St_c at this stiffness
+            # in contact, about pi f0 delta_max / (2 s0) to St_c (delta_max = v0 sqrt(m*/k);
+            # docs), 4-7 % of St_c at this stiffness
+            f0 = finite_factor(S0, c)
+            contact = math.pi * f0 * V0 * math.sqrt(geom.mass / K_SPRING) / (2.0 * S0)
+            self.assertLess(contact, 0.1 * st_c, name)
             for inv, ratio in ratios:
-                self.assertLess(abs(ratio - (1.0 - st_c * inv)), 0.06 * st_c * inv + 2e-3,
+                self.assertLess(abs(ratio - (1.0 - st_c * inv)), 1.25 * contact * inv + 2e-3,
                                 "%s St %g" % (name, 1.0 / inv))
             # below St_c the bridge holds the sphere: no rupture, no rebound
             self.assertEqual(held["bridges"], 1.0, name)

@@ -856,10 +856,13 @@ void PairGranularLiquid::compute(int eflag, int vflag)
             : capillary_force(bp, itype, jtype, gap, vbridge, radius[i], radius[j], outside);
         // attractive, along the line of centres: on i towards j
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
-        if (bp.viscosity > 0.0)
-          add_viscous_force(bp, i, j, dx, rinv, vbridge, fpair, torque[i],
+        if (bp.viscosity > 0.0) {
+          double *cache = history + granular_history + SLOT_VISC_VALID;
+          if (!history_update) cache[0] = 0.0;
+          add_viscous_force(bp, i, j, dx, rinv, gap, vbridge, cache, fpair, torque[i],
                             (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
                             contact && !bp.viscous_overlap);
+        }
         // where the partner is, should it leave the simulation before the next step
         const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
         double *n_lo_hi = history + granular_history + SLOT_NX;
@@ -891,48 +894,64 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   viscous force of the bridge of pair i, j (dx = x_i - x_j, rinv = 1/|dx|): the normal
+   viscous force of the bridge of pair i, j (dx = x_i - x_j, rinv = 1/|dx|, gap = surface
+   gap, or 0 in contact): the normal
    lubrication force opposing dh/dt and the tangential one opposing the slip of the surfaces
    at the contact point, with their torques (liquid_viscous.h); added to the force on i;
-   skip_normal: without the normal part (in overlap with viscous_overlap no)
+   skip_normal: without the normal part (in overlap with viscous_overlap no). While the gap
+   is at most min_gap (the film held there, in contact too) both coefficients depend only
+   on the bridge and the settings: they are computed once and kept in cache (valid,
+   normal, tangential)
 ------------------------------------------------------------------------- */
 
 void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j, const double *dx,
-                                           double rinv, double volume, double *fpair,
-                                           double *torque_i, double *torque_j, double factor_lj,
-                                           bool skip_normal) const
+                                           double rinv, double gap, double volume, double *cache,
+                                           double *fpair, double *torque_i, double *torque_j,
+                                           double factor_lj, bool skip_normal) const
 {
-  const GL::ViscousOptions options = bp.viscous_options();
-  double **v = atom->v, **omega = atom->omega;
+  const double *vi = atom->v[i], *vj = atom->v[j];
+  const double *wi = atom->omega[i], *wj = atom->omega[j];
   const double ri = atom->radius[i], rj = atom->radius[j];
   const double n[3] = {-dx[0] * rinv, -dx[1] * rinv, -dx[2] * rinv};    // from i to j
-  const double gap = 1.0 / rinv - ri - rj;
-  double vrel[3];    // of i's surface relative to j's at the contact point
-  double wi_n[3], wj_n[3];
-  MathExtra::cross3(omega[i], n, wi_n);
-  MathExtra::cross3(omega[j], n, wj_n);
-  for (int d = 0; d < 3; ++d) vrel[d] = v[i][d] - v[j][d] + ri * wi_n[d] + rj * wj_n[d];
-  const double vn = MathExtra::dot3(vrel, n);
-  // dh/dt = (v_j - v_i) . n
-  const double dhdt =
-      -((v[i][0] - v[j][0]) * n[0] + (v[i][1] - v[j][1]) * n[1] + (v[i][2] - v[j][2]) * n[2]);
-  // viscous_overlap no: no normal lubrication while the bodies overlap
-  const double fn = skip_normal
-      ? 0.0
-      : GL::viscous_normal_force(options, gap, dhdt, volume, bp.viscosity, bp.min_gap, ri, rj);
-  for (int d = 0; d < 3; ++d) fpair[d] += fn * n[d];
-
-  double vt[3];
-  for (int d = 0; d < 3; ++d) vt[d] = vrel[d] - vn * n[d];
-  const double ct =
-      GL::viscous_tangential_coefficient(options, gap, bp.viscosity, bp.min_gap, ri, rj);
-  double ft[3], ti[3], tj[3];
-  GL::viscous_tangential_force_torque(ct, vt, n, ri, rj, ft, ti, tj);
-  for (int d = 0; d < 3; ++d) {
-    fpair[d] += ft[d];
-    torque_i[d] += factor_lj * ti[d];
-    if (torque_j) torque_j[d] += factor_lj * tj[d];
+  // coefficients: F_n = c_n dh/dt along n, F_t = -c_t v_t
+  double cn, ct;
+  if (gap <= bp.min_gap) {
+    if (cache[0] == 0.0) {
+      const GL::ViscousOptions options = bp.viscous_options();
+      cache[1] =
+          GL::viscous_normal_force(options, 0.0, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
+      cache[2] = GL::viscous_tangential_coefficient(options, 0.0, bp.viscosity, bp.min_gap, ri, rj);
+      cache[0] = 1.0;
+    }
+    cn = cache[1];
+    ct = cache[2];
+  } else {
+    const GL::ViscousOptions options = bp.viscous_options();
+    cn = GL::viscous_normal_force(options, gap, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
+    ct = GL::viscous_tangential_coefficient(options, gap, bp.viscosity, bp.min_gap, ri, rj);
   }
+  if (skip_normal) cn = 0.0;
+  // velocity of i's surface relative to j's at the contact point: v_i - v_j + (ri w_i +
+  // rj w_j) x n; its normal part is -dh/dt (the rotation adds nothing along n)
+  const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
+  const double vrel[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
+                          vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
+                          vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
+  const double vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
+  // F = c_n dh/dt n - c_t (vrel - vn n) = -c_t vrel + (c_t - c_n) vn n
+  const double along = (ct - cn) * vn;
+  const double f[3] = {along * n[0] - ct * vrel[0], along * n[1] - ct * vrel[1],
+                       along * n[2] - ct * vrel[2]};
+  // torques R n x F (n x F = n x F_t)
+  const double nxf[3] = {n[1] * f[2] - n[2] * f[1], n[2] * f[0] - n[0] * f[2],
+                         n[0] * f[1] - n[1] * f[0]};
+  const double si = factor_lj * ri, sj = factor_lj * rj;
+  for (int d = 0; d < 3; ++d) {
+    fpair[d] += f[d];
+    torque_i[d] += si * nxf[d];
+  }
+  if (torque_j)
+    for (int d = 0; d < 3; ++d) torque_j[d] += sj * nxf[d];
 }
 
 /* ----------------------------------------------------------------------
@@ -1107,6 +1126,7 @@ int PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_h
         double *liq = history + granular_history;
         liq[SLOT_LO] = c_lo;
         liq[SLOT_HI] = c_hi;
+        liq[SLOT_VISC_VALID] = 0.0;    // a new bridge (or none): new coefficients
         const double vbridge = c_lo + c_hi;
         if (master && !was_bridged && vbridge > 0.0) ++nchanged;
         if (vbridge > 0.0) {

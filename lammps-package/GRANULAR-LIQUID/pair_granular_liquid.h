@@ -92,7 +92,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // the higher atom ID; fixed for the bridge's life since its volume is: the capillary
   // force in contact, the rupture distance, 1 if the exact table did not cover it, the
   // volume the lower ID gets back at rupture; and the direction from the lower to the higher
-  // ID in the last step (where a partner that leaves was last seen)
+  // ID in the last step (where a partner that leaves was last seen); with viscosity, the
+  // lubrication coefficients while the film is held at min_gap (1 in SLOT_VISC_VALID once
+  // computed; cleared in every setup, so that they follow changed coefficients)
   enum {
     SLOT_LO,
     SLOT_HI,
@@ -103,6 +105,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
     SLOT_NX,
     SLOT_NY,
     SLOT_NZ,
+    SLOT_VISC_VALID,
+    SLOT_VISC_NORMAL,
+    SLOT_VISC_TANGENTIAL,
     LIQUID_SLOTS
   };
 
@@ -159,8 +164,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
              double ci, double cj, double &vi, double &vj) const;
   void process_events();
   void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
-                         double volume, double *fpair, double *torque_i, double *torque_j,
-                         double factor_lj, bool skip_normal) const;
+                         double gap, double volume, double *cache, double *fpair, double *torque_i,
+                         double *torque_j, double factor_lj, bool skip_normal) const;
 
   // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
   // those touching, or within the skin of contact, when it was built (no atom moves more

@@ -857,7 +857,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         // attractive, along the line of centres: on i towards j
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
         if (bp.viscosity > 0.0) {
-          double *cache = history + granular_history + SLOT_VISC_VALID;
+          double *cache = history + granular_history + SLOT_VISC_NORMAL;
           if (!history_update) cache[0] = 0.0;
           add_viscous_force(bp, i, j, dx, rinv, gap, vbridge, cache, fpair, torque[i],
                             (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
@@ -900,8 +900,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
    at the contact point, with their torques (liquid_viscous.h); added to the force on i;
    skip_normal: without the normal part (in overlap with viscous_overlap no). While the gap
    is at most min_gap (the film held there, in contact too) both coefficients depend only
-   on the bridge and the settings: they are computed once and kept in cache (valid,
-   normal, tangential)
+   on the bridge and the settings: they are computed once and kept in cache (normal, > 0
+   once computed, and tangential)
 ------------------------------------------------------------------------- */
 
 void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j, const double *dx,
@@ -916,15 +916,15 @@ void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j,
   // coefficients: F_n = c_n dh/dt along n, F_t = -c_t v_t
   double cn, ct;
   if (gap <= bp.min_gap) {
-    if (cache[0] == 0.0) {
+    // (viscosity > 0 and a bridge volume > 0 make the normal coefficient > 0)
+    if (!(cache[0] > 0.0)) {
       const GL::ViscousOptions options = bp.viscous_options();
-      cache[1] =
+      cache[0] =
           GL::viscous_normal_force(options, 0.0, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
-      cache[2] = GL::viscous_tangential_coefficient(options, 0.0, bp.viscosity, bp.min_gap, ri, rj);
-      cache[0] = 1.0;
+      cache[1] = GL::viscous_tangential_coefficient(options, 0.0, bp.viscosity, bp.min_gap, ri, rj);
     }
-    cn = cache[1];
-    ct = cache[2];
+    cn = cache[0];
+    ct = cache[1];
   } else {
     const GL::ViscousOptions options = bp.viscous_options();
     cn = GL::viscous_normal_force(options, gap, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
@@ -1126,7 +1126,7 @@ int PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_h
         double *liq = history + granular_history;
         liq[SLOT_LO] = c_lo;
         liq[SLOT_HI] = c_hi;
-        liq[SLOT_VISC_VALID] = 0.0;    // a new bridge (or none): new coefficients
+        liq[SLOT_VISC_NORMAL] = 0.0;    // a new bridge (or none): new coefficients
         const double vbridge = c_lo + c_hi;
         if (master && !was_bridged && vbridge > 0.0) ++nchanged;
         if (vbridge > 0.0) {

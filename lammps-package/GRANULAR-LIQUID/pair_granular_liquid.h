@@ -93,8 +93,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // force in contact, the rupture distance, 1 if the exact table did not cover it, the
   // volume the lower ID gets back at rupture; and the direction from the lower to the higher
   // ID in the last step (where a partner that leaves was last seen); with viscosity, the
-  // lubrication coefficients while the film is held at min_gap (1 in SLOT_VISC_VALID once
-  // computed; cleared in every setup, so that they follow changed coefficients)
+  // lubrication coefficients while the film is held at min_gap (normal > 0 once computed;
+  // cleared when a bridge forms and in every setup, so that they follow changed coefficients)
   enum {
     SLOT_LO,
     SLOT_HI,
@@ -105,7 +105,6 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
     SLOT_NX,
     SLOT_NY,
     SLOT_NZ,
-    SLOT_VISC_VALID,
     SLOT_VISC_NORMAL,
     SLOT_VISC_TANGENTIAL,
     LIQUID_SLOTS

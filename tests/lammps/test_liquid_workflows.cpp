@@ -496,6 +496,52 @@ TEST_F(LiquidWorkflowTest, ViscousOptionsReachTheBridgeForce)
   EXPECT_GE(samples, 5);
 }
 
+// While the gap is below min_gap the pair style takes the viscous coefficients from the
+// bridge's history: the force equals the kernels' (film held at s0), also after the
+// viscosity has been changed between runs (the cache is cleared in every setup)
+TEST_F(LiquidWorkflowTest, ViscousForceBelowMinGapFollowsChangedSettings)
+{
+  constexpr double S0 = 1.0e-4, SPEED = 0.05, GAMMA = 0.0728;
+  make_bridged_pair(0.0);
+  const double v = bridge_volume();
+  ASSERT_GT(v, 0.0);
+  BEGIN_HIDE_OUTPUT();
+  command("fix pull filler move linear " + std::to_string(SPEED) + " 0 0");
+  END_HIDE_OUTPUT();
+  GL::BridgeLawOptions capillary;
+  const GL::ViscousOptions lubrication;
+  int samples = 0;
+  for (const double mu : {0.1, 0.3}) {
+    const std::string viscous = " viscosity " + std::to_string(mu) + " min_gap 1.0e-4";
+    BEGIN_HIDE_OUTPUT();
+    command("pair_coeff 1 1 " + DRY +
+            " liquid mikami surface_tension 0.0728 contact_angle 60 transfer radius" + viscous);
+    command("pair_coeff 2 2 " + DRY +
+            " liquid mikami surface_tension 0.0728 contact_angle 0 transfer radius wetting film" +
+            viscous);
+    command("run 0 post no");
+    END_HIDE_OUTPUT();
+    for (int chunk = 0; chunk < 4; ++chunk) {
+      BEGIN_HIDE_OUTPUT();
+      command("run 100 pre no post no");
+      END_HIDE_OUTPUT();
+      ASSERT_EQ(nbridges(), 1.0);
+      const int i = index(1), j = index(2);
+      const double gap = lmp->atom->x[j][0] - lmp->atom->x[i][0] - R_ADDITIVE - R_FILLER;
+      if (!(gap > 0.0)) continue;
+      ASSERT_LT(gap, S0);
+      const double fcap = GL::capillary_force(capillary, gap, v, R_ADDITIVE, R_FILLER,
+                                              60.0 * M_PI / 180.0, 0.0, GAMMA);
+      const double fn =
+          GL::viscous_normal_force(lubrication, gap, SPEED, v, mu, S0, R_ADDITIVE, R_FILLER);
+      ASSERT_GT(fn, 0.0);
+      EXPECT_NEAR(lmp->atom->f[i][0], fcap + fn, 1e-10 * (fcap + fn));
+      ++samples;
+    }
+  }
+  EXPECT_GE(samples, 6);
+}
+
 TEST_F(LiquidWorkflowTest, ViscosityNeedsAMinimumGap)
 {
   make_bridged_pair(0.0);

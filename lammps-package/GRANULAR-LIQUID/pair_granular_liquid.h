@@ -96,7 +96,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // the higher atom ID; fixed for the bridge's life since its volume is: the capillary
   // force in contact, the rupture distance, 1 if the exact table did not cover it, the
   // volume the lower ID gets back at rupture; and the direction from the lower to the higher
-  // ID in the last step (where a partner that leaves was last seen)
+  // ID in the last step (where a partner that leaves was last seen); with viscosity, the
+  // lubrication coefficients while the film is held at min_gap (normal > 0 once computed;
+  // cleared when a bridge forms and in every setup, so that they follow changed coefficients)
   enum {
     SLOT_LO,
     SLOT_HI,
@@ -107,6 +109,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
     SLOT_NX,
     SLOT_NY,
     SLOT_NZ,
+    SLOT_VISC_NORMAL,
+    SLOT_VISC_TANGENTIAL,
     LIQUID_SLOTS
   };
 
@@ -175,8 +179,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   }
   void process_events();
   void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
-                         double volume, double *fpair, double *torque_i, double *torque_j,
-                         double factor_lj) const;
+                         double gap, double volume, double *cache, double *fpair, double *torque_i,
+                         double *torque_j, double factor_lj, bool skip_normal) const;
 
   // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
   // those touching, or within the skin of contact, when it was built (no atom moves more

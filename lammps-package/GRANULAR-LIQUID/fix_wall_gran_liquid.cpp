@@ -74,6 +74,7 @@ void FixWallGranLiquid::init()
 {
   FixWallGran::init();
   liquid.init(lmp, "wall/gran/liquid", model->beyond_contact != 0, model->normal_model->name);
+  liquid.choose_fast_contact(lmp, model, "wall/gran/liquid");
 }
 
 /* ---------------------------------------------------------------------- */

@@ -77,6 +77,7 @@ void FixWallGranRegionLiquid::init()
   FixWallGranRegion::init();
   liquid.init(lmp, "wall/gran/region/liquid", model->beyond_contact != 0,
               model->normal_model->name);
+  liquid.choose_fast_contact(lmp, model, "wall/gran/region/liquid");
 }
 
 /* ---------------------------------------------------------------------- */

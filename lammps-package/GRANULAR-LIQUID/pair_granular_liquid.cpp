@@ -21,6 +21,8 @@
 
 #include "pair_granular_liquid.h"
 
+#include "granular_fast_contact_choice.h"
+
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
 #include "comm.h"
@@ -33,6 +35,7 @@
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "gran_sub_mod_normal.h"
+#include "granular_fast_contact_choice.h"
 #include "granular_liquid_settings.h"
 #include "granular_model.h"
 #include "input.h"
@@ -91,7 +94,8 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
     PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0), npoints(0),
     avec_liquid(nullptr), max_liquid_type(nullptr), id_guard(nullptr), ledger(nullptr),
     events_fix(nullptr), id_events(nullptr), nclipped_run_start(0.0), nreleased(0.0),
-    attribution(nullptr), nmax_attribution(0)
+    attribution(nullptr), nmax_attribution(0), fast_contact_enabled(true),
+    fast_contact_pending(true)
 {
   cite_granular_liquid(lmp);
 
@@ -178,10 +182,16 @@ void PairGranularLiquid::allocate_liquid()
 
 void PairGranularLiquid::settings(int narg, char **arg)
 {
+  // fast_contact yes|no may follow the optional cutoff
+  fast_contact_enabled = true;
+  if (narg >= 2 && strcmp(arg[narg - 2], "fast_contact") == 0) {
+    fast_contact_enabled = utils::logical(FLERR, arg[narg - 1], false, lmp) != 0;
+    narg -= 2;
+  }
   if (narg > 1)
     error->all(FLERR,
-               "Pair style granular/liquid: takes at most one argument, a global "
-               "neighbor cutoff, got {}",
+               "Pair style granular/liquid: takes at most a global neighbor cutoff and "
+               "fast_contact yes/no, got {} other arguments",
                narg);
   if (narg == 1 && !(utils::numeric(FLERR, arg[0], false, lmp) > 0.0))
     error->all(FLERR, 1,
@@ -341,6 +351,7 @@ void PairGranularLiquid::init_style()
   svector = new double[single_extra];
 
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  fast_contact_pending = true;
 
   if (fix_history == nullptr) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
@@ -651,6 +662,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   for (int n = 0; n < nmodels; n++) models_list[n]->history_update = history_update;
 
   ev_init(eflag, vflag);
+  if (fast_contact_pending) choose_fast_contact();
 
   if (fix_rigid && neighbor->ago == 0) {
     int tmp;
@@ -787,18 +799,23 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         continue;
       }
       const int jtype = type[j];
-      GranularModel *model = models_list[types_indices[itype][jtype]];
+      const int model_index = types_indices[itype][jtype];
+      GranularModel *model = models_list[model_index];
 
-      model->xi = x[i];
-      model->xj = x[j];
-      model->radi = radius[i];
-      model->radj = radius[j];
-      model->i = i;
-      model->j = j;
-      model->itype = itype;
-      model->jtype = jtype;
-      model->touch = touch[jj];
-      const bool contact = model->check_contact();
+      const bool fast_law = model_is_fast[model_index] != 0;
+      bool contact = !apart;    // the test of the normal models the fast path covers
+      if (!fast_law) {
+        model->xi = x[i];
+        model->xj = x[j];
+        model->radi = radius[i];
+        model->radj = radius[j];
+        model->i = i;
+        model->j = j;
+        model->itype = itype;
+        model->jtype = jtype;
+        model->touch = touch[jj];
+        contact = model->check_contact();
+      }
 
       double fpair[3] = {0.0, 0.0, 0.0};
       double dx[3];
@@ -814,21 +831,49 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         double meff = mi * mj / (mi + mj);
         if (mask[i] & freeze_group_bit) meff = mj;
         if (mask[j] & freeze_group_bit) meff = mi;
-        model->meff = meff;
-        model->vi = v[i];
-        model->vj = v[j];
-        model->omegai = omega[i];
-        model->omegaj = omega[j];
-        model->history = history;
-        model->calculate_forces();
-        for (int d = 0; d < 3; ++d) {
-          fpair[d] = model->forces[d];
-          dx[d] = model->dx[d];
+        double *torquesi, *torquesj;
+        GranularLiquid::FastContactResult fast;
+        if (fast_law) {
+          // the same law inlined (granular_fast_contact.h): no virtual calls, no copies
+          dx[0] = delx;
+          dx[1] = dely;
+          dx[2] = delz;
+          GranularLiquid::FastContactInput in;
+          in.dx = dx;
+          in.r = sqrt(delx * delx + dely * dely + delz * delz);
+          in.radi = radius[i];
+          in.radj = radius[j];
+          in.radsum = radsum;
+          in.reff = radius[i] * radius[j] / radsum;
+          in.vi = v[i];
+          in.vj = v[j];
+          in.omegai = omega[i];
+          in.omegaj = omega[j];
+          in.meff = meff;
+          in.dt = model->dt;
+          in.history_update = history_update;
+          in.history = history;
+          GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
+          for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
+          rinv = 1.0 / in.r;
+          torquesi = fast.torque_i;
+          torquesj = fast.torque_j;
+        } else {
+          model->meff = meff;
+          model->vi = v[i];
+          model->vj = v[j];
+          model->omegai = omega[i];
+          model->omegaj = omega[j];
+          model->history = history;
+          model->calculate_forces();
+          for (int d = 0; d < 3; ++d) {
+            fpair[d] = model->forces[d];
+            dx[d] = model->dx[d];
+          }
+          rinv = model->rinv;
+          torquesi = model->torquesi;
+          torquesj = model->torquesj;
         }
-        rinv = model->rinv;
-
-        double *torquesi = model->torquesi;
-        double *torquesj = model->torquesj;
         MathExtra::scale3(factor_lj, torquesi);
         MathExtra::add3(torque[i], torquesi, torque[i]);
         if (newton_pair || j < nlocal) {
@@ -887,6 +932,34 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   pvector[NCLIPPED] = ledger->local(FixLiquidLedger::BRIDGES_CLIPPED);
   pvector[NOUTSIDE] = noutside;
   pvector[NRELEASED] = nreleased;
+}
+
+/* ----------------------------------------------------------------------
+   per granular model: the inlined dry law if its sub-models are exactly those it covers
+   (granular_fast_contact_choice.h), else LAMMPS's GranularModel; reported once in the log
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::choose_fast_contact()
+{
+  fast_contact_pending = false;
+  model_is_fast.assign(nmodels, 0);
+  fast_laws.assign(nmodels, GranularLiquid::FastContactLaw());
+  std::string report;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    for (int j = i; j <= atom->ntypes; j++) {
+      const int n = types_indices[i][j];
+      std::string why_not = "fast_contact no";
+      const bool fast = fast_contact_enabled &&
+          GranularFastContact::choose(models_list[n], fast_laws[n], why_not);
+      model_is_fast[n] = fast ? 1 : 0;
+      report += fmt::format("    types {} {} ({}): {}\n", i, j,
+                            GranularFastContact::describe(models_list[n]),
+                            fast ? "inlined fast path" : "generic GranularModel (" + why_not + ")");
+    }
+  }
+  if (comm->me == 0 && report != fast_contact_report)
+    utils::logmesg(lmp, "  granular/liquid dry contact law:\n" + report);
+  fast_contact_report = report;
 }
 
 /* ----------------------------------------------------------------------

@@ -17,6 +17,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #define LMP_PAIR_GRANULAR_LIQUID_H
 
 #include "atom.h"
+#include "granular_fast_contact.h"
 #include "granular_liquid_settings.h"
 #include "liquid_holder.h"
 #include "pair_granular.h"
@@ -86,6 +87,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // the liquid settings of type pair (i, j) and the wetting of a type, as used by the run
   const BridgeParams &liquid_settings(int i, int j) const { return params[i][j]; }
   int wetting_of(int type) const { return wetting[type]; }
+  // pair_style keyword fast_contact (default yes): the inlined dry laws where they apply, in
+  // the pair style and in the liquid wall fixes
+  bool fast_contact_allowed() const { return fast_contact_enabled; }
 
  protected:
   // history values of a bridge after those of the dry model: the liquid given by the lower and
@@ -180,6 +184,15 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
     return newton_pair_now || j < atom->nlocal || atom->tag[i] < atom->tag[j];
   }
   int newton_pair_now;
+
+  // inlined dry contact laws (granular_fast_contact.h), per granular model: chosen at the
+  // first force computation after init, once all mixed models exist
+  bool fast_contact_enabled;
+  bool fast_contact_pending;
+  std::vector<char> model_is_fast;
+  std::vector<GranularLiquid::FastContactLaw> fast_laws;
+  std::string fast_contact_report;    // last one logged: printed again only if it changes
+  void choose_fast_contact();
 };
 
 }    // namespace LAMMPS_NS

@@ -24,6 +24,7 @@
 #include "fix_wall.h"
 #include "force.h"
 #include "gran_sub_mod.h"
+#include "granular_fast_contact_choice.h"
 #include "granular_model.h"
 #include "liquid_bridge_laws.h"
 #include "liquid_bridge_table.h"
@@ -186,6 +187,21 @@ void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model
   if (settings.wet && settings.uses_tables()) build_tables(lmp, who);
 }
 
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::choose_fast_contact(LAMMPS *lmp, Granular_NS::GranularModel *model,
+                                            const std::string &who)
+{
+  std::string why_not = "fast_contact no of the pair style";
+  fast_contact =
+      pair && pair->fast_contact_allowed() && GranularFastContact::choose(model, fast_law, why_not);
+  const std::string report =
+      fmt::format("  {} dry contact law ({}): {}\n", who, GranularFastContact::describe(model),
+                  fast_contact ? "inlined fast path" : "generic GranularModel (" + why_not + ")");
+  if (lmp->comm->me == 0 && report != fast_contact_report) utils::logmesg(lmp, report);
+  fast_contact_report = report;
+}
+
 /* ----------------------------------------------------------------------
    rigid-body masses of the owned atoms, as the granular wall fixes use them
 ------------------------------------------------------------------------- */
@@ -258,12 +274,35 @@ bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool 
   if (contact) {
     // during setup a new contact is not marked, so that its bridge forms in the first step
     if (history_update || bridged) liq[SLOT_TOUCH] = 1.0;
-    model->meff = meff;
-    model->vi = vi;
-    model->omegai = omegai;
-    model->calculate_forces();
-    MathExtra::copy3(model->forces, forces);
-    MathExtra::add3(torque_i, model->torquesi, torque_i);
+    if (fast_contact && !model->calculate_svector) {
+      // the same law inlined; the per-atom contact output needs the model's fields instead
+      GranularLiquid::FastContactInput in;
+      in.dx = model->dx;
+      in.r = (model->contact_type == Granular_NS::WALLREGION) ? model->r : sqrt(model->rsq);
+      in.radi = model->radi;
+      in.radj = model->radj;
+      in.radsum = model->radsum;
+      in.reff = model->Reff;
+      in.vi = vi;
+      in.vj = model->vj;
+      in.omegai = omegai;
+      in.omegaj = model->omegaj;
+      in.meff = meff;
+      in.dt = model->dt;
+      in.history_update = history_update;
+      in.history = history;
+      GranularLiquid::FastContactResult out;
+      GranularLiquid::fast_contact_forces<false>(fast_law, in, out);
+      MathExtra::copy3(out.forces, forces);
+      MathExtra::add3(torque_i, out.torque_i, torque_i);
+    } else {
+      model->meff = meff;
+      model->vi = vi;
+      model->omegai = omegai;
+      model->calculate_forces();
+      MathExtra::copy3(model->forces, forces);
+      MathExtra::add3(torque_i, model->torquesi, torque_i);
+    }
   } else {
     // apart: no dry law; its history starts afresh at the next contact
     for (int m = 0; m < dry_history; m++) history[m] = 0.0;

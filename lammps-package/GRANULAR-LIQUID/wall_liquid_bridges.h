@@ -14,9 +14,11 @@
 #include "granular_liquid_settings.h"
 #include "lmptype.h"
 
+#include "granular_fast_contact.h"
 #include <cstdio>
 #include <functional>
 #include <memory>
+
 #include <string>
 #include <vector>
 
@@ -68,6 +70,9 @@ class WallLiquidBridges {
   bool contact_forces(Granular_NS::GranularModel *model, bool contact, bool history_update,
                       int dry_history, double r, double meff, double *vi, double *omegai,
                       double *torque_i, double radius, int type, double *forces) const;
+  // after the dry model's init: the inlined dry law (granular_fast_contact.h) if the model
+  // uses exactly the sub-models it covers and the pair style allows it; logged once
+  void choose_fast_contact(LAMMPS *lmp, Granular_NS::GranularModel *model, const std::string &who);
   // the viscous force of the bridge (settings.viscosity > 0), added to forces and torque_i
   void add_viscous_force(double gap, double volume, double radius, const double *n,
                          const double *vi, const double *v_wall, const double *omegai,
@@ -101,6 +106,9 @@ class WallLiquidBridges {
   double reservoir;             // liquid kept by the wall (identical on all ranks)
   double nformed, nruptured;    // counters since the fix was defined (this rank's part)
   PairGranularLiquid *pair;
+  bool fast_contact = false;
+  GranularLiquid::FastContactLaw fast_law;
+  std::string fast_contact_report;
 
  private:
   // exact sphere-plane tables per particle type and their inputs

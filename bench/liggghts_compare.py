@@ -93,7 +93,10 @@ class Launcher:
         self.verbose = verbose
         self.env = dict(os.environ)
         self.env.update({"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-                         "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMP_NUM_THREADS": "1"})
+                         "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMP_NUM_THREADS": "1",
+                         # ranks that wait yield the core: on a shared machine a busy-polling
+                         # rank burns the CPU time its partner needs (both codes alike)
+                         "OMPI_MCA_mpi_yield_when_idle": "1"})
         libdir = os.path.dirname(os.path.abspath(lmp))
         self.env["LD_LIBRARY_PATH"] = libdir + ":" + self.env.get("LD_LIBRARY_PATH", "")
 

@@ -165,6 +165,12 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
     if (!(mask[i] & groupbit)) continue;
     double *history = history_one[i];
     wall_vector(i, model->dx);
+    // apart (the test of check_contact) and neither touching nor bridged in the last step:
+    // its history is already clear and nothing acts, so the model need not be set up
+    const double dwall = model->dx[wallstyle];
+    if (dwall * dwall >= radius[i] * radius[i] &&
+        history[dry_history + WallLiquidBridges::SLOT_TOUCH] == 0.0)
+      continue;
     model->radi = radius[i];
     model->radj = 0.0;
     model->i = i;

@@ -230,6 +230,11 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
     for (int ic = 0; ic < nc; ic++) {
       const auto &c = region->contact[ic];
       double *history = history_many[i][contact_slot[ic]];
+      // apart (the test of check_contact) and neither touching nor bridged in the last step:
+      // its history is already clear and nothing acts
+      if (c.r * c.r >= radius[i] * radius[i] &&
+          history[dry_history + WallLiquidBridges::SLOT_TOUCH] == 0.0)
+        continue;
 
       model->dx[0] = c.delx;
       model->dx[1] = c.dely;

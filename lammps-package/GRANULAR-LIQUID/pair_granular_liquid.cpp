@@ -712,21 +712,29 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       int *touch = firsttouch[i];
       double *allhistory = firsthistory[i];
       int *jlist = firstneigh[i];
+      // held in registers: the event calls below would make the compiler reload them
+      const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
       for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
         const int jj = candidates[c];
         const int j = jlist[jj] & NEIGHMASK;
         // most pairs are apart and were apart in the last step (touch 0: no bridge either)
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double *xj = x[j];
+        const double dx = xj[0] - xi, dy = xj[1] - yi, dz = xj[2] - zi;
         const double rsq = dx * dx + dy * dy + dz * dz;
-        const double radsum = radius[i] + radius[j];
+        const double radsum = radi + radius[j];
         const bool overlap = rsq < radsum * radsum;
         if (!overlap && touch[jj] == 0) continue;
+        // touching and already touching in the last step: neither forms nor ruptures
+        if (overlap && touch[jj] != 0) continue;
         if (!is_master_copy(i, j)) continue;
         const BridgeParams &bp = params[type[i]][type[j]];
         if (!bp.wet) continue;
         const double *liq = &allhistory[size_history * jj + granular_history];
         const double vbridge = liq[0] + liq[1];
-        if (!overlap && vbridge <= 0.0) continue;
+        // most visited pairs are bridged contacts that stay so: no event, no geometry needed
+        const bool may_form = overlap && touch[jj] == 0 && vbridge <= 0.0;
+        const bool may_rupture = !overlap && vbridge > 0.0;
+        if (!may_form && !may_rupture) continue;
         const double r = sqrt(rsq);
         const double gap = r - radsum;
         const bool i_is_lo = tag[i] < tag[j];
@@ -734,14 +742,14 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         const double sign = (i_is_lo ? 1.0 : -1.0) / r;
         const double n_lo_hi[3] = {sign * dx, sign * dy, sign * dz};
 
-        if (overlap && touch[jj] == 0 && vbridge <= 0.0) {
+        if (may_form) {
           const double rec[EVENT_SIZE] = {
               FORMATION,  ubuf(tag[lo]).d, ubuf(tag[hi]).d, n_lo_hi[0],        n_lo_hi[1],
               n_lo_hi[2], radius[lo],      radius[hi],      (double) type[lo], (double) type[hi]};
           // the event goes to the owners of both particles
           events_fix->attach(i, rec);
           events_fix->attach(j, rec);
-        } else if (!overlap && vbridge > 0.0) {
+        } else {
           const double s_rupture = liq[SLOT_RUPTURE];
           const double s_cutoff = sqrt(cutsq[type[i]][type[j]]) - radsum;
           if (gap >= s_rupture || gap >= s_cutoff) {
@@ -775,6 +783,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     int *jlist = firstneigh[i];
+    // held in registers: the stores to f and torque below would make the compiler reload them
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
     for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
       const int jj = candidates[c];
@@ -784,9 +794,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 
       // many candidates are apart and unbridged: dismiss them before the history and the
       // granular model are touched (a bridge always has its touch flag set)
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
-      const double radsum = radius[i] + radius[j];
+      const double *xj = x[j];
+      const double delx = xi - xj[0], dely = yi - xj[1];
+      const double delz = zi - xj[2];
+      const double radsum = radi + radius[j];
       const bool apart = delx * delx + dely * dely + delz * delz >= radsum * radsum;
       if (apart && !touch[jj]) continue;
       double *history = &allhistory[size_history * jj];

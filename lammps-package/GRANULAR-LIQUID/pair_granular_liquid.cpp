@@ -707,8 +707,11 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 
   if (history_update) {
     events_fix->clear(EVENT_SIZE);
+    active_start.resize(inum + 1);
+    active_jj.clear();
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
+      active_start[ii] = (int) active_jj.size();
       int *touch = firsttouch[i];
       double *allhistory = firsthistory[i];
       int *jlist = firstneigh[i];
@@ -724,6 +727,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         const double radsum = radi + radius[j];
         const bool overlap = rsq < radsum * radsum;
         if (!overlap && touch[jj] == 0) continue;
+        active_jj.push_back(jj);
         // touching and already touching in the last step: neither forms nor ruptures
         if (overlap && touch[jj] != 0) continue;
         if (!is_master_copy(i, j)) continue;
@@ -772,8 +776,12 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         }
       }
     }
+    active_start[inum] = (int) active_jj.size();
     process_events();
   }
+  // pass 2 visits what pass 1 kept (all candidates during setup, when pass 1 does not run)
+  const int *visit_start = history_update ? active_start.data() : candidate_start.data();
+  const int *visit = history_update ? active_jj.data() : candidates;
 
   // pass 2: forces
   double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
@@ -786,8 +794,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     // held in registers: the stores to f and torque below would make the compiler reload them
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
-    for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
-      const int jj = candidates[c];
+    for (int c = visit_start[ii]; c < visit_start[ii + 1]; c++) {
+      const int jj = visit[c];
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;

@@ -172,6 +172,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // wet list (kept for the pairs that separate with a bridge) costs only at the rebuild.
   // Entries candidate_start[ii] .. candidate_start[ii + 1] - 1 of candidate_jj
   std::vector<int> candidate_start, candidate_jj;
+  // the candidates pass 1 did not dismiss (touching, or touching in the last step): the only
+  // ones pass 2 can act on, since events never mark a pair apart as touching
+  std::vector<int> active_start, active_jj;
   void find_candidates();
   // returns the number of master copies that got or lost a bridge by it (0 or 1)
   int set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);

@@ -777,7 +777,9 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       }
     }
     active_start[inum] = (int) active_jj.size();
-    process_events();
+    // on one rank, a step without events has nothing to move or apply (most steps); with
+    // several, another rank may have found one for an atom of this rank
+    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty()) process_events();
   }
   // pass 2 visits what pass 1 kept (all candidates during setup, when pass 1 does not run)
   const int *visit_start = history_update ? active_start.data() : candidate_start.data();

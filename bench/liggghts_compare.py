@@ -317,6 +317,7 @@ def main(argv=None):
     launcher = Launcher(lmp, liggghts, args.mpirun, args.workdir, args.verbose)
     t_start = time.time()
     load_start = os.getloadavg()
+    head_start = rb.git_head()    # the sources of the snapshot binary, not of a later commit
     data = settle_both(launcher, args.workdir, args.nsettle)
 
     configs = []
@@ -367,7 +368,7 @@ def main(argv=None):
                 code, variant, instructions["%s:%s" % (code, variant)]), flush=True)
 
     results = build_results(args, configs, runs, instructions, liggghts, stamps,
-                            time.time() - t_start, load_start)
+                            time.time() - t_start, load_start, head_start)
     text = markdown(results)
     print(text)
     if args.out:
@@ -380,7 +381,8 @@ def main(argv=None):
     return 0
 
 
-def build_results(args, configs, runs, instructions, liggghts, stamps, elapsed, load_start):
+def build_results(args, configs, runs, instructions, liggghts, stamps, elapsed, load_start,
+                  head_start):
     table = []
     for config in configs:
         code, variant, nprocs = config
@@ -406,7 +408,7 @@ def build_results(args, configs, runs, instructions, liggghts, stamps, elapsed, 
             row["instructions_per_particle_step"] = instructions["%s:%s" % (code, variant)]
         table.append(row)
     return {"meta": {"liggghts": liggghts_version(liggghts), "lmp_snapshot": stamps,
-                     "git_head": rb.git_head(), "cpu": rb.cpu_model(),
+                     "git_head": head_start, "cpu": rb.cpu_model(),
                      "host": platform.node(), "reps": args.reps, "steps": args.steps,
                      "warm": args.warm, "dt": 1e-6, "elapsed_s": elapsed,
                      "load_start": load_start, "load_end": os.getloadavg()},

@@ -164,13 +164,15 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     double *history = history_one[i];
-    wall_vector(i, model->dx);
     // apart (the test of check_contact) and neither touching nor bridged in the last step:
-    // its history is already clear and nothing acts, so the model need not be set up
-    const double dwall = model->dx[wallstyle];
+    // its history is already clear and nothing acts, so the model need not be set up; the
+    // distance as wall_vector() gives it, kept local (no store to the model in between)
+    const double del1 = x[i][wallstyle] - wlo, del2 = whi - x[i][wallstyle];
+    const double dwall = (del1 < del2) ? del1 : -del2;
     if (dwall * dwall >= radius[i] * radius[i] &&
         history[dry_history + WallLiquidBridges::SLOT_TOUCH] == 0.0)
       continue;
+    wall_vector(i, model->dx);
     model->radi = radius[i];
     model->radj = 0.0;
     model->i = i;

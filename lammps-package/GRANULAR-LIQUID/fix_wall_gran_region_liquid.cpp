@@ -77,6 +77,7 @@ void FixWallGranRegionLiquid::init()
   FixWallGranRegion::init();
   liquid.init(lmp, "wall/gran/region/liquid", model->beyond_contact != 0,
               model->normal_model->name);
+  liquid.choose_fast_contact(lmp, model, "wall/gran/region/liquid");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -253,6 +254,11 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
     for (int ic = 0; ic < nc; ic++) {
       const auto &c = region->contact[ic];
       double *history = history_many[i][slots[ic]];
+      // apart (the test of check_contact) and neither touching nor bridged in the last step:
+      // its history is already clear and nothing acts
+      if (c.r * c.r >= radius[i] * radius[i] &&
+          history[dry_history + WallLiquidBridges::SLOT_TOUCH] == 0.0)
+        continue;
 
       model->dx[0] = c.delx;
       model->dx[1] = c.dely;

@@ -21,6 +21,8 @@
 
 #include "pair_granular_liquid.h"
 
+#include "granular_fast_contact_choice.h"
+
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
 #include "comm.h"
@@ -33,6 +35,7 @@
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "gran_sub_mod_normal.h"
+#include "granular_fast_contact_choice.h"
 #include "granular_liquid_settings.h"
 #include "granular_model.h"
 #include "input.h"
@@ -94,7 +97,8 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
     PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0), npoints(0),
     avec_liquid(nullptr), max_liquid_type(nullptr), id_guard(nullptr), ledger(nullptr),
     events_fix(nullptr), id_events(nullptr), nclipped_run_start(0.0), nreleased(0.0),
-    attribution(nullptr), nmax_attribution(0)
+    attribution(nullptr), nmax_attribution(0), fast_contact_enabled(true),
+    fast_contact_pending(true)
 {
   cite_granular_liquid(lmp);
 
@@ -195,10 +199,16 @@ void PairGranularLiquid::allocate_liquid()
 
 void PairGranularLiquid::settings(int narg, char **arg)
 {
+  // fast_contact yes|no may follow the optional cutoff
+  fast_contact_enabled = true;
+  if (narg >= 2 && strcmp(arg[narg - 2], "fast_contact") == 0) {
+    fast_contact_enabled = utils::logical(FLERR, arg[narg - 1], false, lmp) != 0;
+    narg -= 2;
+  }
   if (narg > 1)
     error->all(FLERR,
-               "Pair style granular/liquid: takes at most one argument, a global "
-               "neighbor cutoff, got {}",
+               "Pair style granular/liquid: takes at most a global neighbor cutoff and "
+               "fast_contact yes/no, got {} other arguments",
                narg);
   if (narg == 1 && !(utils::numeric(FLERR, arg[0], false, lmp) > 0.0))
     error->all(FLERR, 1,
@@ -358,6 +368,7 @@ void PairGranularLiquid::init_style()
   svector = new double[single_extra];
 
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  fast_contact_pending = true;
 
   if (fix_history == nullptr) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
@@ -636,6 +647,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   for (int n = 0; n < nmodels; n++) models_list[n]->history_update = history_update;
 
   ev_init(eflag, vflag);
+  if (fast_contact_pending) choose_fast_contact();
 
   // as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026): effective masses of rigid bodies
   if (fix_rigid && neighbor->ago == 0) {
@@ -681,26 +693,38 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 
   if (history_update) {
     events_fix->clear(EVENT_SIZE);
+    active_start.resize(inum + 1);
+    active_jj.clear();
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
+      active_start[ii] = (int) active_jj.size();
       int *touch = firsttouch[i];
       double *allhistory = firsthistory[i];
       int *jlist = firstneigh[i];
+      // held in registers: the event calls below would make the compiler reload them
+      const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
       for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
         const int jj = candidates[c];
         const int j = jlist[jj] & NEIGHMASK;
         // most pairs are apart and were apart in the last step (touch 0: no bridge either)
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double *xj = x[j];
+        const double dx = xj[0] - xi, dy = xj[1] - yi, dz = xj[2] - zi;
         const double rsq = dx * dx + dy * dy + dz * dz;
-        const double radsum = radius[i] + radius[j];
+        const double radsum = radi + radius[j];
         const bool overlap = rsq < radsum * radsum;
         if (!overlap && touch[jj] == 0) continue;
+        active_jj.push_back(jj);
+        // touching and already touching in the last step: neither forms nor ruptures
+        if (overlap && touch[jj] != 0) continue;
         if (!is_master_copy(i, j)) continue;
         const BridgeParams &bp = params[type[i]][type[j]];
         if (!bp.wet) continue;
         const double *liq = &allhistory[size_history * jj + granular_history];
         const double vbridge = liq[0] + liq[1];
-        if (!overlap && vbridge <= 0.0) continue;
+        // most visited pairs are bridged contacts that stay so: no event, no geometry needed
+        const bool may_form = overlap && touch[jj] == 0 && vbridge <= 0.0;
+        const bool may_rupture = !overlap && vbridge > 0.0;
+        if (!may_form && !may_rupture) continue;
         const double r = sqrt(rsq);
         const double gap = r - radsum;
         const bool i_is_lo = tag[i] < tag[j];
@@ -708,14 +732,14 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         const double sign = (i_is_lo ? 1.0 : -1.0) / r;
         const double n_lo_hi[3] = {sign * dx, sign * dy, sign * dz};
 
-        if (overlap && touch[jj] == 0 && vbridge <= 0.0) {
+        if (may_form) {
           const double rec[EVENT_SIZE] = {
               FORMATION,  ubuf(tag[lo]).d, ubuf(tag[hi]).d, n_lo_hi[0],        n_lo_hi[1],
               n_lo_hi[2], radius[lo],      radius[hi],      (double) type[lo], (double) type[hi]};
           // the event goes to the owners of both particles
           events_fix->attach(i, rec);
           events_fix->attach(j, rec);
-        } else if (!overlap && vbridge > 0.0) {
+        } else {
           const double s_rupture = liq[SLOT_RUPTURE];
           const double s_cutoff = sqrt(cutsq[type[i]][type[j]]) - radsum;
           if (gap >= s_rupture || gap >= s_cutoff) {
@@ -738,8 +762,14 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         }
       }
     }
-    process_events();
+    active_start[inum] = (int) active_jj.size();
+    // on one rank, a step without events has nothing to move or apply (most steps); with
+    // several, another rank may have found one for an atom of this rank
+    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty()) process_events();
   }
+  // pass 2 visits what pass 1 kept (all candidates during setup, when pass 1 does not run)
+  const int *visit_start = history_update ? active_start.data() : candidate_start.data();
+  const int *visit = history_update ? active_jj.data() : candidates;
 
   // pass 2: forces
   double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
@@ -749,18 +779,21 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     int *jlist = firstneigh[i];
+    // held in registers: the stores to f and torque below would make the compiler reload them
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
-    for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
-      const int jj = candidates[c];
+    for (int c = visit_start[ii]; c < visit_start[ii + 1]; c++) {
+      const int jj = visit[c];
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;
 
       // many candidates are apart and unbridged: dismiss them before the history and the
       // granular model are touched (a bridge always has its touch flag set)
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
-      const double radsum = radius[i] + radius[j];
+      const double *xj = x[j];
+      const double delx = xi - xj[0], dely = yi - xj[1];
+      const double delz = zi - xj[2];
+      const double radsum = radi + radius[j];
       const bool apart = delx * delx + dely * dely + delz * delz >= radsum * radsum;
       if (apart && !touch[jj]) continue;
       double *history = &allhistory[size_history * jj];
@@ -773,18 +806,23 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         continue;
       }
       const int jtype = type[j];
-      GranularModel *model = models_list[types_indices[itype][jtype]];
+      const int model_index = types_indices[itype][jtype];
+      GranularModel *model = models_list[model_index];
 
-      model->xi = x[i];
-      model->xj = x[j];
-      model->radi = radius[i];
-      model->radj = radius[j];
-      model->i = i;
-      model->j = j;
-      model->itype = itype;
-      model->jtype = jtype;
-      model->touch = touch[jj];
-      const bool contact = model->check_contact();
+      const bool fast_law = model_is_fast[model_index] != 0;
+      bool contact = !apart;    // the test of the normal models the fast path covers
+      if (!fast_law) {
+        model->xi = x[i];
+        model->xj = x[j];
+        model->radi = radius[i];
+        model->radj = radius[j];
+        model->i = i;
+        model->j = j;
+        model->itype = itype;
+        model->jtype = jtype;
+        model->touch = touch[jj];
+        contact = model->check_contact();
+      }
 
       double fpair[3] = {0.0, 0.0, 0.0};
       double dx[3];
@@ -800,21 +838,49 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         double meff = mi * mj / (mi + mj);
         if (mask[i] & freeze_group_bit) meff = mj;
         if (mask[j] & freeze_group_bit) meff = mi;
-        model->meff = meff;
-        model->vi = v[i];
-        model->vj = v[j];
-        model->omegai = omega[i];
-        model->omegaj = omega[j];
-        model->history = history;
-        model->calculate_forces();
-        for (int d = 0; d < 3; ++d) {
-          fpair[d] = model->forces[d];
-          dx[d] = model->dx[d];
+        double *torquesi, *torquesj;
+        GranularLiquid::FastContactResult fast;
+        if (fast_law) {
+          // the same law inlined (granular_fast_contact.h): no virtual calls, no copies
+          dx[0] = delx;
+          dx[1] = dely;
+          dx[2] = delz;
+          GranularLiquid::FastContactInput in;
+          in.dx = dx;
+          in.r = sqrt(delx * delx + dely * dely + delz * delz);
+          in.radi = radius[i];
+          in.radj = radius[j];
+          in.radsum = radsum;
+          in.reff = radius[i] * radius[j] / radsum;
+          in.vi = v[i];
+          in.vj = v[j];
+          in.omegai = omega[i];
+          in.omegaj = omega[j];
+          in.meff = meff;
+          in.dt = model->dt;
+          in.history_update = history_update;
+          in.history = history;
+          GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
+          for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
+          rinv = 1.0 / in.r;
+          torquesi = fast.torque_i;
+          torquesj = fast.torque_j;
+        } else {
+          model->meff = meff;
+          model->vi = v[i];
+          model->vj = v[j];
+          model->omegai = omega[i];
+          model->omegaj = omega[j];
+          model->history = history;
+          model->calculate_forces();
+          for (int d = 0; d < 3; ++d) {
+            fpair[d] = model->forces[d];
+            dx[d] = model->dx[d];
+          }
+          rinv = model->rinv;
+          torquesi = model->torquesi;
+          torquesj = model->torquesj;
         }
-        rinv = model->rinv;
-
-        double *torquesi = model->torquesi;
-        double *torquesj = model->torquesj;
         MathExtra::scale3(factor_lj, torquesi);
         MathExtra::add3(torque[i], torquesi, torque[i]);
         if (newton_pair || j < nlocal) {
@@ -877,6 +943,34 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   pvector[NCLIPPED] = ledger->local(FixLiquidLedger::BRIDGES_CLIPPED);
   pvector[NOUTSIDE] = noutside;
   pvector[NRELEASED] = nreleased;
+}
+
+/* ----------------------------------------------------------------------
+   per granular model: the inlined dry law if its sub-models are exactly those it covers
+   (granular_fast_contact_choice.h), else LAMMPS's GranularModel; reported once in the log
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::choose_fast_contact()
+{
+  fast_contact_pending = false;
+  model_is_fast.assign(nmodels, 0);
+  fast_laws.assign(nmodels, GranularLiquid::FastContactLaw());
+  std::string report;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    for (int j = i; j <= atom->ntypes; j++) {
+      const int n = types_indices[i][j];
+      std::string why_not = "fast_contact no";
+      const bool fast = fast_contact_enabled &&
+          GranularFastContact::choose(models_list[n], fast_laws[n], why_not);
+      model_is_fast[n] = fast ? 1 : 0;
+      report += fmt::format("    types {} {} ({}): {}\n", i, j,
+                            GranularFastContact::describe(models_list[n]),
+                            fast ? "inlined fast path" : "generic GranularModel (" + why_not + ")");
+    }
+  }
+  if (comm->me == 0 && report != fast_contact_report)
+    utils::logmesg(lmp, "  granular/liquid dry contact law:\n" + report);
+  fast_contact_report = report;
 }
 
 /* ----------------------------------------------------------------------

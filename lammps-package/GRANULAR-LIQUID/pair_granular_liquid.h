@@ -17,6 +17,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #define LMP_PAIR_GRANULAR_LIQUID_H
 
 #include "atom.h"
+#include "granular_fast_contact.h"
 #include "granular_liquid_settings.h"
 #include "liquid_bridge_provider.h"
 #include "liquid_holder.h"
@@ -90,6 +91,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   GranularLiquid::BridgeTableCache &bridge_tables() { return table_cache; }
   // solves the rows of a new exact table on all ranks in turn (collective, set-up only)
   GranularLiquid::BridgeTable::RowDistributor table_row_distributor() const;
+  // pair_style keyword fast_contact (default yes): the inlined dry laws where they apply, in
+  // the pair style and in the liquid wall fixes
+  bool fast_contact_allowed() const { return fast_contact_enabled; }
 
  protected:
   // history values of a bridge after those of the dry model: the liquid given by the lower and
@@ -188,6 +192,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // wet list (kept for the pairs that separate with a bridge) costs only at the rebuild.
   // Entries candidate_start[ii] .. candidate_start[ii + 1] - 1 of candidate_jj
   std::vector<int> candidate_start, candidate_jj;
+  // the candidates pass 1 did not dismiss (touching, or touching in the last step): the only
+  // ones pass 2 can act on, since events never mark a pair apart as touching
+  std::vector<int> active_start, active_jj;
   void find_candidates();
   // returns the number of master copies that got or lost a bridge by it (0 or 1)
   int set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
@@ -200,6 +207,15 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
     return newton_pair_now || j < atom->nlocal || atom->tag[i] < atom->tag[j];
   }
   int newton_pair_now;
+
+  // inlined dry contact laws (granular_fast_contact.h), per granular model: chosen at the
+  // first force computation after init, once all mixed models exist
+  bool fast_contact_enabled;
+  bool fast_contact_pending;
+  std::vector<char> model_is_fast;
+  std::vector<GranularLiquid::FastContactLaw> fast_laws;
+  std::string fast_contact_report;    // last one logged: printed again only if it changes
+  void choose_fast_contact();
 };
 
 }    // namespace LAMMPS_NS

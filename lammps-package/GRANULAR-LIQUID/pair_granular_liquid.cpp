@@ -827,6 +827,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       double fpair[3] = {0.0, 0.0, 0.0};
       double dx[3];
       double rinv;
+      // the dry contact: as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026), effective mass,
+      // model call, torques and forces, with the inlined law where chosen
       if (contact) {
         // during setup a new contact is not marked, so that its bridge forms in the first step
         if (history_update || bridged) touch[jj] = 1;

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 using LAMMPS_NS::AtomVecSphereLiquid;
@@ -107,6 +108,60 @@ class LiquidWorkflowTest : public LAMMPSTest {
     double vi, vj;
     GL::split_bridge(GL::TransferRule::RADIUS_CUBED, in, v, vi, vj);
     return vi;
+  }
+
+  // The bridged pair pulled apart at speed while the additive spins about z with period, the
+  // liquid pair_coeff lines ending in viscous; per sample (apart, every 100 steps) the force
+  // on the additive must be the capillary law plus the kernels' normal lubrication force
+  // along x and tangential one along y, with its torque; extra(gap, fn, ct) adds a test's own
+  // checks. Returns the number of samples.
+  int check_viscous_pull(const std::string &viscous, const GranularLiquid::ViscousOptions &lub,
+                         double mu, double s0, double speed, double period, double gamma,
+                         const std::function<void(double, double, double)> &extra = nullptr)
+  {
+    make_bridged_pair(0.0);
+    const double v = bridge_volume();
+    EXPECT_GT(v, 0.0);
+    if (!(v > 0.0)) return 0;
+    BEGIN_HIDE_OUTPUT();
+    command("pair_coeff 1 1 " + DRY +
+            " liquid mikami surface_tension 0.0728 contact_angle 60 transfer radius" + viscous);
+    command("pair_coeff 2 2 " + DRY +
+            " liquid mikami surface_tension 0.0728 contact_angle 0 transfer radius wetting film" +
+            viscous);
+    command("fix spin additive move rotate 0 0 0 0 0 1 " + std::to_string(period));
+    command("fix pull filler move linear " + std::to_string(speed) + " 0 0");
+    command("run 0 post no");
+    END_HIDE_OUTPUT();
+    const double omega = 2.0 * M_PI / period;
+    GranularLiquid::BridgeLawOptions capillary;
+    int samples = 0;
+    for (int chunk = 0; chunk < 8; ++chunk) {
+      BEGIN_HIDE_OUTPUT();
+      command("run 100 pre no post no");
+      END_HIDE_OUTPUT();
+      EXPECT_EQ(nbridges(), 1.0);
+      if (nbridges() != 1.0) return samples;
+      const int i = index(1), j = index(2);
+      const double gap = lmp->atom->x[j][0] - lmp->atom->x[i][0] - R_ADDITIVE - R_FILLER;
+      if (!(gap > 0.0)) continue;
+      const double fcap = GranularLiquid::capillary_force(capillary, gap, v, R_ADDITIVE, R_FILLER,
+                                                          60.0 * M_PI / 180.0, 0.0, gamma);
+      // separating: the lubrication force pulls the additive towards the filler (+x)
+      const double fn =
+          GranularLiquid::viscous_normal_force(lub, gap, speed, v, mu, s0, R_ADDITIVE, R_FILLER);
+      const double ct =
+          GranularLiquid::viscous_tangential_coefficient(lub, gap, mu, s0, R_ADDITIVE, R_FILLER);
+      EXPECT_GT(fn, 0.0);
+      if (extra) extra(gap, fn, ct);
+      EXPECT_NEAR(lmp->atom->f[i][0], fcap + fn, 1e-10 * (fcap + fn));
+      // the additive's surface at the contact point moves along +y at R omega
+      EXPECT_NEAR(lmp->atom->f[i][1], -ct * R_ADDITIVE * omega, 1e-10 * ct * R_ADDITIVE * omega);
+      EXPECT_NEAR(lmp->atom->torque[i][2], -R_ADDITIVE * ct * R_ADDITIVE * omega,
+                  1e-10 * R_ADDITIVE * ct * R_ADDITIVE * omega);
+      ++samples;
+    }
+    return samples;
   }
 };
 
@@ -396,48 +451,9 @@ TEST_F(LiquidWorkflowTest, DepositedParticlesStartDryAndAddNothing)
 TEST_F(LiquidWorkflowTest, ViscousBridgeForceFollowsTheKernels)
 {
   constexpr double MU = 0.1, S0 = 1.0e-6, SPEED = 0.05, PERIOD = 0.05, GAMMA = 0.0728;
-  make_bridged_pair(0.0);
-  const double v = bridge_volume();
-  ASSERT_GT(v, 0.0);
-  BEGIN_HIDE_OUTPUT();
   const std::string viscous = " viscosity " + std::to_string(MU) + " min_gap 1.0e-6";
-  command("pair_coeff 1 1 " + DRY +
-          " liquid mikami surface_tension 0.0728 contact_angle 60 transfer radius" + viscous);
-  command("pair_coeff 2 2 " + DRY +
-          " liquid mikami surface_tension 0.0728 contact_angle 0 transfer radius wetting film" +
-          viscous);
-  command("fix spin additive move rotate 0 0 0 0 0 1 " + std::to_string(PERIOD));
-  command("fix pull filler move linear " + std::to_string(SPEED) + " 0 0");
-  command("run 0 post no");
-  END_HIDE_OUTPUT();
-  const double omega = 2.0 * M_PI / PERIOD;
-  GL::BridgeLawOptions capillary;
   const GL::ViscousOptions lubrication;
-  int samples = 0;
-  for (int chunk = 0; chunk < 8; ++chunk) {
-    BEGIN_HIDE_OUTPUT();
-    command("run 100 pre no post no");
-    END_HIDE_OUTPUT();
-    ASSERT_EQ(nbridges(), 1.0);
-    const int i = index(1), j = index(2);
-    const double gap = lmp->atom->x[j][0] - lmp->atom->x[i][0] - R_ADDITIVE - R_FILLER;
-    if (!(gap > 0.0)) continue;
-    const double fcap = GL::capillary_force(capillary, gap, v, R_ADDITIVE, R_FILLER,
-                                            60.0 * M_PI / 180.0, 0.0, GAMMA);
-    // separating at SPEED: the lubrication force pulls the additive towards the filler (+x)
-    const double fn = GL::viscous_normal_force(lubrication, gap, SPEED, v, MU, S0, R_ADDITIVE,
-                                               R_FILLER);
-    const double ct =
-        GL::viscous_tangential_coefficient(lubrication, gap, MU, S0, R_ADDITIVE, R_FILLER);
-    ASSERT_GT(fn, 0.0);
-    EXPECT_NEAR(lmp->atom->f[i][0], fcap + fn, 1e-10 * (fcap + fn));
-    // the additive's surface at the contact point moves along +y at R omega
-    EXPECT_NEAR(lmp->atom->f[i][1], -ct * R_ADDITIVE * omega, 1e-10 * ct * R_ADDITIVE * omega);
-    EXPECT_NEAR(lmp->atom->torque[i][2], -R_ADDITIVE * ct * R_ADDITIVE * omega,
-                1e-10 * R_ADDITIVE * ct * R_ADDITIVE * omega);
-    ++samples;
-  }
-  EXPECT_GE(samples, 5);
+  EXPECT_GE(check_viscous_pull(viscous, lubrication, MU, S0, SPEED, PERIOD, GAMMA), 5);
 }
 
 // The options of the viscous force reach the pair: viscous_volume unbounded (Reynolds' film)
@@ -446,54 +462,20 @@ TEST_F(LiquidWorkflowTest, ViscousBridgeForceFollowsTheKernels)
 TEST_F(LiquidWorkflowTest, ViscousOptionsReachTheBridgeForce)
 {
   constexpr double MU = 0.1, S0 = 1.0e-6, SPEED = 0.05, PERIOD = 0.05, GAMMA = 0.0728;
-  make_bridged_pair(0.0);
-  const double v = bridge_volume();
-  ASSERT_GT(v, 0.0);
-  BEGIN_HIDE_OUTPUT();
   const std::string viscous = " viscosity " + std::to_string(MU) +
       " min_gap 1.0e-6 viscous_volume unbounded viscous_tangential jeffrey_onishi";
-  command("pair_coeff 1 1 " + DRY +
-          " liquid mikami surface_tension 0.0728 contact_angle 60 transfer radius" + viscous);
-  command("pair_coeff 2 2 " + DRY +
-          " liquid mikami surface_tension 0.0728 contact_angle 0 transfer radius wetting film" +
-          viscous);
-  command("fix spin additive move rotate 0 0 0 0 0 1 " + std::to_string(PERIOD));
-  command("fix pull filler move linear " + std::to_string(SPEED) + " 0 0");
-  command("run 0 post no");
-  END_HIDE_OUTPUT();
-  const double omega = 2.0 * M_PI / PERIOD;
-  GL::BridgeLawOptions capillary;
   GL::ViscousOptions lubrication;
   lubrication.volume_correction = GL::ViscousBridgeVolume::UNBOUNDED;
   lubrication.tangential_law = GL::ViscousTangentialLaw::JEFFREY_ONISHI;
   const GL::ViscousOptions defaults;
-  int samples = 0;
-  for (int chunk = 0; chunk < 8; ++chunk) {
-    BEGIN_HIDE_OUTPUT();
-    command("run 100 pre no post no");
-    END_HIDE_OUTPUT();
-    ASSERT_EQ(nbridges(), 1.0);
-    const int i = index(1), j = index(2);
-    const double gap = lmp->atom->x[j][0] - lmp->atom->x[i][0] - R_ADDITIVE - R_FILLER;
-    if (!(gap > 0.0)) continue;
-    const double fcap = GL::capillary_force(capillary, gap, v, R_ADDITIVE, R_FILLER,
-                                            60.0 * M_PI / 180.0, 0.0, GAMMA);
-    const double fn = GL::viscous_normal_force(lubrication, gap, SPEED, v, MU, S0, R_ADDITIVE,
-                                               R_FILLER);
-    const double ct =
-        GL::viscous_tangential_coefficient(lubrication, gap, MU, S0, R_ADDITIVE, R_FILLER);
-    // the options change both parts by more than the tolerance
-    EXPECT_GT(fn, 1.01 * GL::viscous_normal_force(defaults, gap, SPEED, v, MU, S0, R_ADDITIVE,
+  // the options change both parts by more than the tolerance
+  auto differ = [&](double gap, double fn, double ct) {
+    EXPECT_GT(fn, 1.01 * GL::viscous_normal_force(defaults, gap, SPEED, bridge_volume(), MU, S0, R_ADDITIVE,
                                                   R_FILLER));
     EXPECT_LT(ct, 0.99 * GL::viscous_tangential_coefficient(defaults, gap, MU, S0, R_ADDITIVE,
                                                             R_FILLER));
-    EXPECT_NEAR(lmp->atom->f[i][0], fcap + fn, 1e-10 * (fcap + fn));
-    EXPECT_NEAR(lmp->atom->f[i][1], -ct * R_ADDITIVE * omega, 1e-10 * ct * R_ADDITIVE * omega);
-    EXPECT_NEAR(lmp->atom->torque[i][2], -R_ADDITIVE * ct * R_ADDITIVE * omega,
-                1e-10 * R_ADDITIVE * ct * R_ADDITIVE * omega);
-    ++samples;
-  }
-  EXPECT_GE(samples, 5);
+  };
+  EXPECT_GE(check_viscous_pull(viscous, lubrication, MU, S0, SPEED, PERIOD, GAMMA, differ), 5);
 }
 
 // While the gap is below min_gap the pair style takes the viscous coefficients from the

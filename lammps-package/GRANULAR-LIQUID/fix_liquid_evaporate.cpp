@@ -11,10 +11,12 @@
 
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
+#include "compute_liquid_budget.h"
 #include "error.h"
 #include "fix_liquid_ledger.h"
 #include "force.h"
 #include "liquid_evaporation.h"
+#include "liquid_holder.h"
 #include "liquid_sum.h"
 #include "math_const.h"
 #include "pair_granular_liquid.h"
@@ -34,8 +36,8 @@ namespace GL = GranularLiquid;
 
 FixLiquidEvaporate::FixLiquidEvaporate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), theta_own(0.0),
-    drop_mode(static_cast<int>(GL::DropShapeMode::PAPER_APPROX)), evaporated_local(0.0),
-    ledger(nullptr), pair(nullptr), avec(nullptr)
+    drop_mode(static_cast<int>(GL::DropShapeMode::PAPER_APPROX)),
+    dry_bridges(false), evaporated_local{0.0, 0.0}, ledger(nullptr), pair(nullptr), avec(nullptr)
 {
   avec = AtomVecSphereLiquid::require(lmp, "Fix liquid/evaporate:");
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix liquid/evaporate", error);
@@ -70,11 +72,7 @@ FixLiquidEvaporate::FixLiquidEvaporate(LAMMPS *lmp, int narg, char **arg) :
                    "Fix liquid/evaporate: drop_shape must be exact or approx, got {}",
                    arg[iarg + 1]);
     } else if (key == "bridges") {
-      if (strcmp(arg[iarg + 1], "no") != 0)
-        error->all(FLERR, iarg + 1,
-                   "Fix liquid/evaporate: bridges yes (evaporation from bridges) is not "
-                   "implemented yet; only bridges no is allowed, got {}",
-                   arg[iarg + 1]);
+      dry_bridges = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
     } else {
       error->all(FLERR, iarg, "Fix liquid/evaporate: unknown keyword {}", key);
     }
@@ -82,8 +80,11 @@ FixLiquidEvaporate::FixLiquidEvaporate(LAMMPS *lmp, int narg, char **arg) :
   }
 
   scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 2;
   global_freq = 1;
   extscalar = 1;
+  extvector = 1;
   dynamic_group_allow = 1;
 }
 
@@ -111,6 +112,9 @@ void FixLiquidEvaporate::init()
   rate.init(lmp, "Fix liquid/evaporate: k");
   ledger = FixLiquidLedger::find(lmp, true);
   pair = dynamic_cast<PairGranularLiquid *>(force->pair);
+  holders.clear();
+  if (dry_bridges)
+    for (const auto &h : ComputeLiquidBudget::find_holders(lmp)) holders.push_back(h.holder);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -142,10 +146,14 @@ void FixLiquidEvaporate::end_of_step()
     removed.add(GL::evaporate_points(liquid[i], npoints, radius[i], theta,
                                      static_cast<GL::DropShapeMode>(mode), k, dt));
   }
-  const double volume = removed.value();
-  if (volume > 0.0) {
-    ledger->book(FixLiquidLedger::EVAPORATED, volume);
-    evaporated_local += volume;
+  // bridges by their free surface: each style dries its own, no communication
+  GL::CompensatedSum removed_bridges;
+  for (auto *holder : holders) removed_bridges.add(holder->evaporate_bridges(groupbit, k, dt));
+  const double volume[2] = {removed.value(), removed_bridges.value()};
+  for (int m = 0; m < 2; ++m) {
+    if (!(volume[m] > 0.0)) continue;
+    ledger->book(FixLiquidLedger::EVAPORATED, volume[m]);
+    evaporated_local[m] += volume[m];
   }
 }
 
@@ -155,7 +163,18 @@ void FixLiquidEvaporate::end_of_step()
 
 double FixLiquidEvaporate::compute_scalar()
 {
+  double all[2] = {0.0, 0.0};
+  MPI_Allreduce(evaporated_local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[0] + all[1];
+}
+
+/* ----------------------------------------------------------------------
+   1: evaporated from the lattice points, 2: from bridges (collective)
+------------------------------------------------------------------------- */
+
+double FixLiquidEvaporate::compute_vector(int n)
+{
   double all = 0.0;
-  MPI_Allreduce(&evaporated_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&evaporated_local[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }

@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_liquid_ledger.h"
 #include "force.h"
@@ -64,8 +65,9 @@ static void first_hit(void *in, void *inout, int *len, MPI_Datatype *)
 FixLiquidSpray::FixLiquidSpray(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), drop_volume(-1.0), seed(0), pattern(CONE), half_angle(15.0 * DEG2RAD),
     theta_own(0.0), drop_mode(static_cast<int>(GL::DropShapeMode::PAPER_APPROX)),
-    max_drops(DEFAULT_MAX_DROPS), ndrawn(0), carry(0.0), ndrops(0), nhit(0), nmiss(0),
-    time_acting(0.0), nacting(0), ndrops_run(0), ledger(nullptr), pair(nullptr), avec(nullptr)
+    max_drops(DEFAULT_MAX_DROPS), periodic_images(1), ndrawn(0), carry(0.0), ndrops(0), nhit(0),
+    nmiss(0), time_acting(0.0), nacting(0), ndrops_run(0), ledger(nullptr), pair(nullptr),
+    avec(nullptr)
 {
   avec = AtomVecSphereLiquid::require(lmp, "Fix liquid/spray:");
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix liquid/spray", error);
@@ -154,6 +156,15 @@ FixLiquidSpray::FixLiquidSpray(LAMMPS *lmp, int narg, char **arg) :
         drop_mode = static_cast<int>(GL::DropShapeMode::PAPER_APPROX);
       else
         error->all(FLERR, iarg + 1, "Fix liquid/spray: drop_shape must be exact or approx, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "images") {
+      need(1);
+      periodic_images = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (periodic_images < 0 || periodic_images > 10)
+        error->all(FLERR, iarg + 1,
+                   "Fix liquid/spray: images (periodic images followed per periodic direction) "
+                   "must be in [0, 10], got {}",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (key == "max_drops") {
@@ -336,20 +347,39 @@ void FixLiquidSpray::end_of_step()
   double *radius = atom->radius;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  // the periodic images of the own atoms a ray may reach: shifts of up to periodic_images box
+  // vectors along each periodic direction (triclinic: the tilted box vectors)
+  const double *h = domain->h;
+  const int kx = domain->xperiodic ? periodic_images : 0;
+  const int ky = domain->yperiodic ? periodic_images : 0;
+  const int kz = domain->zperiodic ? periodic_images : 0;
+  image_shifts.clear();
+  for (int ix = -kx; ix <= kx; ++ix)
+    for (int iy = -ky; iy <= ky; ++iy)
+      for (int iz = -kz; iz <= kz; ++iz)
+        image_shifts.insert(image_shifts.end(),
+                            {ix * h[0] + iy * h[5] + iz * h[4], iy * h[1] + iz * h[3], iz * h[2]});
+  const int nimages = static_cast<int>(image_shifts.size() / 3);
   candidates.clear();
+  candidate_image.clear();
   near_bound.clear();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double w[3] = {x[i][0] - origin[0], x[i][1] - origin[1], x[i][2] - origin[2]};
-    const double len = MathExtra::len3(w);
-    if (len <= radius[i]) continue;    // the nozzle lies inside the particle
-    if (pattern == FAN && std::fabs(MathExtra::dot3(w, fan_normal)) > radius[i]) continue;
-    // angle to the axis <= alpha + delta with sin delta = r / len, compared as cosines
-    // (alpha, delta <= 90 deg: alpha + delta <= 180 deg, where the cosine is monotonic)
-    const double sd = radius[i] / len, cd = std::sqrt(1.0 - sd * sd);
-    if (MathExtra::dot3(w, axis) < len * (cos_alpha * cd - sin_alpha * sd)) continue;
-    candidates.push_back(i);
-    near_bound.push_back(len - radius[i]);
+    for (int m = 0; m < nimages; ++m) {
+      const double *shift = &image_shifts[3 * (size_t) m];
+      const double w[3] = {x[i][0] + shift[0] - origin[0], x[i][1] + shift[1] - origin[1],
+                           x[i][2] + shift[2] - origin[2]};
+      const double len = MathExtra::len3(w);
+      if (len <= radius[i]) continue;    // the nozzle lies inside the particle
+      if (pattern == FAN && std::fabs(MathExtra::dot3(w, fan_normal)) > radius[i]) continue;
+      // angle to the axis <= alpha + delta with sin delta = r / len, compared as cosines
+      // (alpha, delta <= 90 deg: alpha + delta <= 180 deg, where the cosine is monotonic)
+      const double sd = radius[i] / len, cd = std::sqrt(1.0 - sd * sd);
+      if (MathExtra::dot3(w, axis) < len * (cos_alpha * cd - sin_alpha * sd)) continue;
+      candidates.push_back(i);
+      candidate_image.push_back(m);
+      near_bound.push_back(len - radius[i]);
+    }
   }
   order.resize(candidates.size());
   for (std::size_t m = 0; m < order.size(); ++m) order[m] = static_cast<int>(m);
@@ -361,26 +391,31 @@ void FixLiquidSpray::end_of_step()
   // result (smallest t, equal t to the lower ID) does not depend on the search order
   best_local.assign(2 * (size_t) nrays, 0.0);
   best_index.assign(nrays, -1);
+  best_image.assign(nrays, 0);
   tagint *tag = atom->tag;
   for (int j = 0; j < nrays; ++j) {
     const double *dir = &rays[3 * (size_t) j];
     double tbest = NO_HIT;
     tagint tagbest = 0;
-    int ibest = -1;
+    int ibest = -1, imagebest = 0;
     for (int m : order) {
       if (near_bound[m] > tbest) break;
       const int i = candidates[m];
-      const double t = GL::ray_sphere_entry(origin, dir, x[i], radius[i]);
+      const double *shift = &image_shifts[3 * (size_t) candidate_image[m]];
+      const double centre[3] = {x[i][0] + shift[0], x[i][1] + shift[1], x[i][2] + shift[2]};
+      const double t = GL::ray_sphere_entry(origin, dir, centre, radius[i]);
       if (t < 0.0) continue;
       if (t < tbest || (t == tbest && tag[i] < tagbest)) {
         tbest = t;
         tagbest = tag[i];
         ibest = i;
+        imagebest = candidate_image[m];
       }
     }
     best_local[2 * (size_t) j] = tbest;
     best_local[2 * (size_t) j + 1] = static_cast<double>(tagbest);
     best_index[j] = ibest;
+    best_image[j] = imagebest;
   }
   best_global.resize(2 * (size_t) nrays);
   MPI_Allreduce(best_local.data(), best_global.data(), nrays, pair_type, min_op, world);
@@ -402,7 +437,10 @@ void FixLiquidSpray::end_of_step()
         best_local[2 * (size_t) j + 1] != best_global[2 * (size_t) j + 1])
       continue;
     const double *dir = &rays[3 * (size_t) j];
-    const double hit[3] = {origin[0] + t * dir[0], origin[1] + t * dir[1], origin[2] + t * dir[2]};
+    // the hit point on the particle itself: the image's less its shift
+    const double *shift = &image_shifts[3 * (size_t) best_image[j]];
+    const double hit[3] = {origin[0] + t * dir[0] - shift[0], origin[1] + t * dir[1] - shift[1],
+                           origin[2] + t * dir[2] - shift[2]};
     deposit(i, hit, drop_volume);
     ledger->book(FixLiquidLedger::SPRAYED, drop_volume);
   }

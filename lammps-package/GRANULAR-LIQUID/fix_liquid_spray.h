@@ -60,6 +60,7 @@ class FixLiquidSpray : public Fix {
   double theta_own;    // contact angle without pair_style granular/liquid (radians)
   int drop_mode;       // drop shape without pair_style granular/liquid
   bigint max_drops;
+  int periodic_images;    // periodic images followed per periodic direction (keyword images)
 
   // state (restart files): random numbers drawn, liquid due but not yet sprayed, counters
   std::uint64_t ndrawn;
@@ -73,7 +74,8 @@ class FixLiquidSpray : public Fix {
   class PairGranularLiquid *pair;
   class AtomVecSphereLiquid *avec;
   std::unique_ptr<GranularLiquid::FibonacciLattice> lattice;
-  std::vector<int> scratch_indices, candidates, order;
+  std::vector<int> scratch_indices, candidates, candidate_image, best_image, order;
+  std::vector<double> image_shifts;    // 3 per periodic image, the own box (0, 0, 0) among them
   std::vector<double> scratch_weights, rays, best_local, best_global, near_bound;
   std::vector<int> best_index;
   MPI_Datatype pair_type;

@@ -29,6 +29,7 @@
 #include "fix_wall.h"
 #include "gran_sub_mod_normal.h"
 #include "granular_model.h"
+#include "liquid_sum.h"
 #include "math_extra.h"
 #include "memory.h"
 #include "neighbor.h"
@@ -274,4 +275,21 @@ void FixWallGranLiquid::write_restart(FILE *fp)
 void FixWallGranLiquid::restart(char *buf)
 {
   liquid.read_restart(lmp, buf, "wall/gran/liquid");
+}
+
+/* ----------------------------------------------------------------------
+   drying of the wall bridges of the particles of group bit groupbit_dry (fix
+   liquid/evaporate bridges yes); volume removed on this rank
+------------------------------------------------------------------------- */
+
+double FixWallGranLiquid::evaporate_bridges(int groupbit_dry, double rate, double dt)
+{
+  if (!liquid.wet()) return 0.0;
+  int *mask = atom->mask;
+  GranularLiquid::CompensatedSum removed;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit_dry)
+      removed.add(liquid.evaporate_bridge(history_one[i] + dry_history, atom->radius[i],
+                                          atom->type[i], rate, dt));
+  return removed.value();
 }

@@ -34,6 +34,7 @@ class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
   double liquid_held() override;
   void attribute_liquid(double *, Attribution) override;
   double departing_liquid(int) override;
+  double evaporate_bridges(int groupbit, double rate, double dt) override;
 
  protected:
   WallLiquidBridges liquid;

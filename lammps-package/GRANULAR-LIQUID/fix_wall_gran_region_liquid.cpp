@@ -26,6 +26,7 @@
 #include "error.h"
 #include "gran_sub_mod_normal.h"
 #include "granular_model.h"
+#include "liquid_sum.h"
 #include "math_extra.h"
 #include "memory.h"
 #include "neighbor.h"
@@ -367,4 +368,23 @@ void FixWallGranRegionLiquid::restart(char *buf)
 {
   liquid.read_restart(lmp, buf, "wall/gran/region/liquid");
   FixWallGranRegion::restart(buf + liquid.restart_size());
+}
+
+/* ----------------------------------------------------------------------
+   drying of the wall bridges of the particles of group bit groupbit_dry (fix
+   liquid/evaporate bridges yes); volume removed on this rank
+------------------------------------------------------------------------- */
+
+double FixWallGranRegionLiquid::evaporate_bridges(int groupbit_dry, double rate, double dt)
+{
+  if (!liquid.wet()) return 0.0;
+  int *mask = atom->mask;
+  GranularLiquid::CompensatedSum removed;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit_dry)) continue;
+    for (int m = 0; m < ncontact[i]; m++)
+      removed.add(liquid.evaporate_bridge(history_many[i][m] + dry_history, atom->radius[i],
+                                          atom->type[i], rate, dt));
+  }
+  return removed.value();
 }

@@ -37,6 +37,7 @@ class FixWallGranRegionLiquid : public FixWallGranRegion, public LiquidHolder {
   double liquid_held() override;
   void attribute_liquid(double *, Attribution) override;
   double departing_liquid(int) override;
+  double evaporate_bridges(int groupbit, double rate, double dt) override;
 
  protected:
   WallLiquidBridges liquid;

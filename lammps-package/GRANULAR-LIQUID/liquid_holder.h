@@ -38,6 +38,11 @@ class LiquidHolder {
   // style); not collective, no side effects
   virtual double departing_liquid(int i) = 0;
 
+  // drying (fix liquid/evaporate bridges yes): the bridges of this style with a particle of
+  // the group (groupbit) lose min(V, rate A dt) by their free surface A; returns the volume
+  // removed on this rank, each bridge counted once; not collective
+  virtual double evaporate_bridges(int /*groupbit*/, double /*rate*/, double /*dt*/) { return 0.0; }
+
  protected:
   // holders are LAMMPS styles, deleted as such, never through this interface
   ~LiquidHolder() = default;

@@ -1212,19 +1212,8 @@ int PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_h
         const double vbridge = c_lo + c_hi;
         if (master && !was_bridged && vbridge > 0.0) ++nchanged;
         if (vbridge > 0.0) {
-          const int itype = atom->type[i], jtype = atom->type[j];
-          const double ri = atom->radius[i], rj = atom->radius[j];
-          const BridgeParams &bp = params[itype][jtype];
-          bool outside = false;
-          liq[SLOT_FORCE_CONTACT] = capillary_force(itype, jtype, 0.0, vbridge, ri, rj, outside);
-          liq[SLOT_RUPTURE] = rupture_distance(itype, jtype, vbridge, ri, rj);
-          liq[SLOT_OUTSIDE] = outside ? 1.0 : 0.0;
-          // the split at rupture depends only on the volume and the particles
           const bool i_is_lo = self == lo;
-          const int jlo = i_is_lo ? i : j, jhi = i_is_lo ? j : i;
-          double v_lo, v_hi;
-          split(type[jlo], type[jhi], vbridge, radius[jlo], radius[jhi], c_lo, c_hi, v_lo, v_hi);
-          liq[SLOT_SHARE_LO] = v_lo;
+          set_bridge_constants(i, j, i_is_lo, liq);
           const double sign = i_is_lo ? -1.0 : 1.0;
           double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
           const double rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
@@ -1234,6 +1223,90 @@ int PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_h
     }
   }
   return nchanged;
+}
+
+/* ----------------------------------------------------------------------
+   the values of a bridge that stay fixed while its volume does (liquid slots liq of the
+   pair i, j): capillary force in contact, rupture distance, table coverage, the split at
+   rupture; they depend only on the two contributions, the types and the radii, so that
+   every copy of the bridge gets the same
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::set_bridge_constants(int i, int j, bool i_is_lo, double *liq) const
+{
+  int *type = atom->type;
+  double *radius = atom->radius;
+  const int itype = type[i], jtype = type[j];
+  const double ri = radius[i], rj = radius[j];
+  const double vbridge = liq[SLOT_LO] + liq[SLOT_HI];
+  bool outside = false;
+  liq[SLOT_FORCE_CONTACT] = capillary_force(itype, jtype, 0.0, vbridge, ri, rj, outside);
+  liq[SLOT_RUPTURE] = rupture_distance(itype, jtype, vbridge, ri, rj);
+  liq[SLOT_OUTSIDE] = outside ? 1.0 : 0.0;
+  // the split at rupture depends only on the volume and the particles
+  const int jlo = i_is_lo ? i : j, jhi = i_is_lo ? j : i;
+  double v_lo, v_hi;
+  split(type[jlo], type[jhi], vbridge, radius[jlo], radius[jhi], liq[SLOT_LO], liq[SLOT_HI], v_lo,
+        v_hi);
+  liq[SLOT_SHARE_LO] = v_lo;
+}
+
+/* ----------------------------------------------------------------------
+   drying of the bridges with a particle of the group (fix liquid/evaporate bridges yes):
+   every copy of a bridge loses the same volume, from its volume, types and radii only
+   (liquid_evaporation.h), shared by its two sides in proportion to what they hold; the
+   fixed values follow the new volume; a bridge that dries up is gone (its contact stays).
+   Returns the volume removed from the master copies of this rank
+------------------------------------------------------------------------- */
+
+double PairGranularLiquid::evaporate_bridges(int groupbit, double rate, double dt)
+{
+  if (!list || !fix_history || !fix_history->firstvalue) return 0.0;
+  const int ntypes = atom->ntypes;
+  surface_tables.resize(static_cast<size_t>(ntypes + 1) * (ntypes + 1));
+  int *mask = atom->mask;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  double *radius = atom->radius;
+  GL::CompensatedSum removed;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int jnum = list->numneigh[i];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *liq = &fix_history->firstvalue[i][size_history * jj + granular_history];
+      const double lo = liq[SLOT_LO], hi = liq[SLOT_HI];
+      const double vbridge = lo + hi;
+      if (!(vbridge > 0.0)) continue;
+      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
+      const BridgeParams &bp = params[type[i]][type[j]];
+      // the same for both orders of the pair: the mean angle, the Derjaguin radius
+      const double theta = 0.5 * (bp.theta_i + bp.theta_j);
+      auto &table = surface_tables[static_cast<size_t>(type[i]) * (ntypes + 1) + type[j]];
+      if (!table || table->contact_angle() != theta)
+        table = std::make_unique<GL::BridgeSurfaceTable>(theta);
+      const double area =
+          table->free_area(vbridge, GL::bridge_equivalent_radius(radius[i], radius[j]));
+      const double loss = GL::bridge_evaporation_loss(vbridge, area, rate, dt);
+      if (!(loss > 0.0)) continue;
+      double new_lo = 0.0, new_hi = 0.0;
+      if (loss < vbridge) {
+        const double kept = (vbridge - loss) / vbridge;
+        new_lo = lo * kept;
+        new_hi = hi * kept;
+      }
+      liq[SLOT_LO] = new_lo;
+      liq[SLOT_HI] = new_hi;
+      liq[SLOT_VISC_NORMAL] = 0.0;
+      if (new_lo + new_hi > 0.0) set_bridge_constants(i, j, tag[i] < tag[j], liq);
+      if (is_master_copy(i, j)) {
+        removed.add(lo - new_lo);
+        removed.add(hi - new_hi);
+      }
+    }
+  }
+  return removed.value();
 }
 
 /* ----------------------------------------------------------------------

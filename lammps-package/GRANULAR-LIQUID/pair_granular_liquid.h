@@ -20,6 +20,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #include "granular_fast_contact.h"
 #include "granular_liquid_settings.h"
 #include "liquid_bridge_provider.h"
+#include "liquid_evaporation.h"
 #include "liquid_holder.h"
 #include "pair_granular.h"
 
@@ -55,6 +56,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   double liquid_held() override;
   void attribute_liquid(double *, Attribution) override;
   double departing_liquid(int) override;
+  double evaporate_bridges(int groupbit, double rate, double dt) override;
 
   // bridges whose partner left the simulation or lies beyond the neighbor cutoff (moved
   // between runs): each owned atom takes back its own share as a drop towards where the
@@ -196,6 +198,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // ones pass 2 can act on, since events never mark a pair apart as touching
   std::vector<int> active_start, active_jj;
   void find_candidates();
+  // the toroidal free surface of the bridges per ordered type pair, for their drying
+  std::vector<std::unique_ptr<GranularLiquid::BridgeSurfaceTable>> surface_tables;
+  void set_bridge_constants(int i, int j, bool i_is_lo, double *liq) const;
   // returns the number of master copies that got or lost a bridge by it (0 or 1)
   int set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
   // owned atom i has a copy of the pair with partner in its neighbor list

@@ -352,6 +352,30 @@ void WallLiquidBridges::add_viscous_force(double gap, double volume, double radi
   }
 }
 
+/* ----------------------------------------------------------------------
+   the particle's angle (pair style) and the wall's: their mean; the plane's Derjaguin radius
+------------------------------------------------------------------------- */
+
+double WallLiquidBridges::evaporate_bridge(double *liq, double radius, int type, double rate,
+                                           double dt)
+{
+  const double volume = liq[SLOT_VOLUME];
+  if (!(volume > 0.0)) return 0.0;
+  if ((int) surface_tables.size() <= type) surface_tables.resize(type + 1);
+  const double theta_particle = pair ? pair->particle_contact_angle(type) : settings.theta_i;
+  const double theta = 0.5 * (theta_particle + settings.theta_i);
+  auto &table = surface_tables[type];
+  if (!table || table->contact_angle() != theta)
+    table = std::make_unique<GranularLiquid::BridgeSurfaceTable>(theta);
+  const double area =
+      table->free_area(volume, GranularLiquid::bridge_equivalent_radius(radius, 0.0));
+  const double loss = GranularLiquid::bridge_evaporation_loss(volume, area, rate, dt);
+  if (!(loss > 0.0)) return 0.0;
+  const double left = (loss < volume) ? volume - loss : 0.0;
+  liq[SLOT_VOLUME] = left;
+  return volume - left;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void WallLiquidBridges::store_contact(double *row, const double *xi, const GranularModel *model,

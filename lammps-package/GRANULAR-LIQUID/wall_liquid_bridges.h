@@ -13,6 +13,7 @@
 #include "granular_liquid_events.h"
 #include "granular_liquid_settings.h"
 #include "liquid_bridge_provider.h"
+#include "liquid_evaporation.h"
 #include "lmptype.h"
 
 #include "granular_fast_contact.h"
@@ -75,6 +76,10 @@ class WallLiquidBridges {
   void add_viscous_force(double gap, double volume, double radius, const double *n,
                          const double *vi, const double *v_wall, const double *omegai,
                          double *forces, double *torque_i, bool skip_normal) const;
+  // drying of the bridge of one wall contact (liq: its liquid slots) of a particle of the
+  // given radius and type by its free surface (liquid_evaporation.h, sphere and plane);
+  // returns the volume removed. A bridge that dries up is gone; its contact stays
+  double evaporate_bridge(double *liq, double radius, int type, double rate, double dt);
   // the row of the per-atom contacts array of fix wall/gran for that contact
   static void store_contact(double *row, const double *xi, const Granular_NS::GranularModel *model,
                             double radius, const double *forces, bool contact);
@@ -112,6 +117,8 @@ class WallLiquidBridges {
   // sphere-plane bridge laws per particle type, with the exact tables (shared through the
   // pair style's table cache) where configured
   std::vector<GranularLiquid::BridgeLawProvider> laws;
+  // the toroidal free surface of the bridges per particle type, for their drying
+  std::vector<std::unique_ptr<GranularLiquid::BridgeSurfaceTable>> surface_tables;
   void configure_laws(LAMMPS *lmp, const std::string &who);
   std::vector<double> events_local, events_all, replies_local, replies_all;
   EventGather events;

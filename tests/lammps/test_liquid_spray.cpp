@@ -8,6 +8,7 @@
 #include "compute.h"
 #include "fix.h"
 #include "lammps.h"
+#include "liquid_evaporation.h"
 #include "liquid_lattice.h"
 #include "liquid_rotation.h"
 #include "modify.h"
@@ -55,13 +56,13 @@ class LiquidSprayTest : public LAMMPSTest {
   // particles of radius R at the given positions (no integrator: they stay put), lattice
   // particles with contact angle theta (pair_style granular/liquid) or film (npoints 1)
   void make_beads(const std::vector<std::array<double, 3>> &xyz, int npoints = NPOINTS,
-                  double theta_deg = 40.0)
+                  double theta_deg = 40.0, const std::string &boundary = "f f f")
   {
     BEGIN_HIDE_OUTPUT();
     command("units si");
     command("atom_style sphere/liquid " + std::to_string(npoints));
     command("atom_modify map array");
-    command("boundary f f f");
+    command("boundary " + boundary);
     command("comm_modify vel yes");
     command("region box block -0.02 0.02 -0.02 0.02 -0.02 0.02");
     command("create_box 1 box");
@@ -245,6 +246,51 @@ TEST_F(LiquidSprayTest, SeedMakesTheSprayReproducible)
   EXPECT_NE(a, c);
 }
 
+// periodic in x: a ray that leaves the box through x = 0.02 meets the periodic image of a bead
+// near x = -0.02, and lands on the side of the bead that faces the nozzle's image; with
+// images 0 the same drops are caught by the walls
+TEST_F(LiquidSprayTest, RaysCrossPeriodicBoundaries)
+{
+  make_beads({{-0.019, 0.0, 0.0}}, NPOINTS, 40.0, "p f f");
+  // aimed at the image at x = 0.021 from 10 mm above and 6 mm before it
+  const double dir[3] = {0.006, 0.0, -0.010};
+  const double len = std::sqrt(dir[0] * dir[0] + dir[2] * dir[2]);
+  BEGIN_HIDE_OUTPUT();
+  command("fix spray all liquid/spray 10 11 rate 1.0e-6 drop 1.0e-12 nozzle 0.015 0 0.010 "
+          "direction 0.006 0 -0.010 cone 3");
+  END_HIDE_OUTPUT();
+  run(100);
+  EXPECT_EQ(spray(1), 100.0);
+  EXPECT_EQ(spray(2), 0.0);
+  EXPECT_NEAR(total_liquid(1), 1.0e-10, 1e-24);
+  const GranularLiquid::FibonacciLattice lattice(NPOINTS);
+  int wet = 0;
+  for (int k = 0; k < NPOINTS; ++k) {
+    if (lattice_liquid(1)[k] <= 0.0) continue;
+    ++wet;
+    // identity quaternion: body frame = world frame; the wet side faces back along the ray
+    const double *p = lattice.point(k);
+    EXPECT_GT(-(p[0] * dir[0] + p[2] * dir[2]) / len, 0.5);
+  }
+  EXPECT_GT(wet, 0);
+  EXPECT_NEAR(budget(B_TOTAL), 0.0, 1e-24);
+
+  BEGIN_HIDE_OUTPUT();
+  command("unfix spray");
+  command("fix spray all liquid/spray 10 11 rate 1.0e-6 drop 1.0e-12 nozzle 0.015 0 0.010 "
+          "direction 0.006 0 -0.010 cone 3 images 0");
+  END_HIDE_OUTPUT();
+  run(100);
+  EXPECT_EQ(spray(1), 0.0);
+  EXPECT_EQ(spray(2), 100.0);
+  EXPECT_NEAR(total_liquid(1), 1.0e-10, 1e-24);
+  EXPECT_NEAR(budget(B_TO_WALLS), 1.0e-10, 1e-24);
+  TEST_FAILURE(".*Fix liquid/spray: images \\(periodic images followed per periodic "
+               "direction\\) must be in \\[0, 10\\], got -1.*",
+               command("fix s2 all liquid/spray 1 1 rate 1e-6 drop 1e-12 nozzle 0 0 0.01 "
+                       "direction 0 0 -1 images -1"););
+}
+
 // film particles: each drop spreads evenly; evaporation of a film drop is linear in time,
 // dV/dt = -k 4 pi r^2, and the budget's evaporated column takes what left
 TEST_F(LiquidSprayTest, FilmDropSpreadsAndDriesLinearly)
@@ -297,6 +343,96 @@ TEST_F(LiquidSprayTest, LatticeDropDriesAndTheBudgetHolds)
   const double held = budget(B_PARTICLES);
   EXPECT_NEAR(held, 2.0e-11 + budget(B_SPRAYED) - budget(B_TO_WALLS) - budget(B_EVAPORATED),
               1e-13 * held);
+}
+
+// the free surface of the toroidal bridge of volume v at contact (Derjaguin radius r_eq,
+// contact angle theta), from its shape by bisection on the filling angle: not the table
+double toroidal_free_area(double v, double r_eq, double theta)
+{
+  const double vhat = v / (r_eq * r_eq * r_eq);
+  double lo = 0.0, hi = M_PI / 2.0;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (GranularLiquid::toroidal_bridge_at_contact(mid, theta).volume < vhat ? lo : hi) = mid;
+  }
+  return r_eq * r_eq * GranularLiquid::toroidal_bridge_at_contact(0.5 * (lo + hi), theta).free_area;
+}
+
+// bridges yes: a bridge between two touching film beads and one to a wall dry by their free
+// surface, dV/dt = -k A(V), integrated here step by step; the fix's second element and the
+// budget's evaporated column book it, the total stays constant; dried up, the bridges are
+// gone and the budget still holds
+TEST_F(LiquidSprayTest, BridgesDryByTheirFreeSurface)
+{
+  const double theta = 40.0 * M_PI / 180.0, theta_wall = 20.0 * M_PI / 180.0;
+  make_beads({{0.0, 0.0, 0.0}, {0.0019, 0.0, 0.0}, {0.006, 0.0, -0.0109}}, 1, 40.0);
+  BEGIN_HIDE_OUTPUT();
+  command("set_liquid all volume 2.0e-11");
+  command("fix floor all wall/gran/liquid granular " + DRY +
+          " zplane -0.0118 NULL liquid mikami surface_tension 0.0728 contact_angle 20");
+  END_HIDE_OUTPUT();
+  run(1);
+  // the liquid held by each style: the budget's rows (pair style first, then the wall)
+  auto held_by = [this](int row) {
+    auto *compute = lmp->modify->get_compute_by_id("budget");
+    compute->compute_array();
+    return compute->array[row][0];
+  };
+  const double v_pair0 = held_by(0);
+  double v_wall = held_by(1);
+  EXPECT_NEAR(v_pair0 + v_wall, budget(B_BRIDGES) + budget(B_WALLS), 1e-26);
+  ASSERT_GT(v_pair0, 0.0);
+  ASSERT_GT(v_wall, 0.0);
+  const double initial = budget(B_TOTAL);
+  const double k = 2.0e-3, dt = 1.0e-6;
+  const int nevery = 5, nsteps = 400;
+  BEGIN_HIDE_OUTPUT();
+  command(fmt::format("fix dry all liquid/evaporate {} {} bridges yes", nevery, k));
+  END_HIDE_OUTPUT();
+  run(nsteps);
+  double v_pair = v_pair0;
+  const double wall0 = v_wall;
+  for (int n = 0; n < nsteps / nevery; ++n) {
+    v_pair -= k * toroidal_free_area(v_pair, R, theta) * nevery * dt;
+    v_wall -= k * toroidal_free_area(v_wall, 2.0 * R, 0.5 * (theta + theta_wall)) * nevery * dt;
+  }
+  ASSERT_GT(v_pair, 0.5 * v_pair0);    // dried noticeably, not yet gone
+  ASSERT_LT(v_pair, 0.99 * v_pair0);
+  const double held_pair = held_by(0), held_wall = held_by(1);
+  EXPECT_NEAR(held_pair / v_pair, 1.0, 1e-5);
+  EXPECT_NEAR(held_wall / v_wall, 1.0, 1e-5);
+  auto *dry = lmp->modify->get_fix_by_id("dry");
+  EXPECT_NEAR(dry->compute_vector(1), (v_pair0 - held_pair) + (wall0 - held_wall), 1e-24);
+  EXPECT_NEAR(dry->compute_scalar(), budget(B_EVAPORATED), 1e-24);
+  EXPECT_NEAR(budget(B_TOTAL), initial, 1e-13 * budget(B_PARTICLES));
+  // until nothing is left: the bridges are gone, their contacts stay, the budget holds
+  BEGIN_HIDE_OUTPUT();
+  command("unfix dry");
+  command("fix dry all liquid/evaporate 10 1.0 bridges yes");
+  END_HIDE_OUTPUT();
+  run(2000);
+  EXPECT_EQ(budget(B_BRIDGES), 0.0);
+  EXPECT_EQ(budget(B_PARTICLES), 0.0);
+  EXPECT_NEAR(budget(B_TOTAL), initial, 1e-13 * 6.0e-11);
+}
+
+// bridges no (the default) leaves the bridges alone
+TEST_F(LiquidSprayTest, BridgesKeepTheirLiquidWithBridgesNo)
+{
+  make_beads({{0.0, 0.0, 0.0}, {0.0019, 0.0, 0.0}}, 1, 40.0);
+  BEGIN_HIDE_OUTPUT();
+  command("set_liquid all volume 2.0e-11");
+  END_HIDE_OUTPUT();
+  run(1);
+  const double v0 = budget(B_BRIDGES);
+  ASSERT_GT(v0, 0.0);
+  BEGIN_HIDE_OUTPUT();
+  command("fix dry all liquid/evaporate 1 1.0e-3");
+  END_HIDE_OUTPUT();
+  run(50);
+  EXPECT_EQ(budget(B_BRIDGES), v0);
+  EXPECT_EQ(lmp->modify->get_fix_by_id("dry")->compute_vector(1), 0.0);
+  EXPECT_GT(lmp->modify->get_fix_by_id("dry")->compute_vector(0), 0.0);
 }
 
 // without pair_style granular/liquid the fix's own contact_angle shapes the drop: a narrow
@@ -405,8 +541,8 @@ TEST_F(LiquidSprayTest, BadInputStopsWithAnError)
                command("fix e all liquid/evaporate 1 -2"););
   TEST_FAILURE(".*Fix liquid/evaporate: N \\(act every N steps\\) must be > 0, got 0.*",
                command("fix e all liquid/evaporate 0 1e-6"););
-  TEST_FAILURE(".*Fix liquid/evaporate: bridges yes .* is not implemented yet.*",
-               command("fix e all liquid/evaporate 1 1e-6 bridges yes"););
+  TEST_FAILURE(".*Expected boolean parameter instead of 'maybe'.*",
+               command("fix e all liquid/evaporate 1 1e-6 bridges maybe"););
   TEST_FAILURE(".*Compute liquid/cv: basis must be volume, mass or area, got number.*",
                command("compute c2 all liquid/cv basis number"););
   BEGIN_HIDE_OUTPUT();

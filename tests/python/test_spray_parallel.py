@@ -59,6 +59,11 @@ class SprayParallel(unittest.TestCase):
                 self.assertAlmostEqual(
                     last[TO_WALLS] / (last["f_cone[5]"] + last["f_fan[5]"]), 1.0, places=13)
             self.assertAlmostEqual(last[EVAPORATED] / last["f_dry"], 1.0, places=13)
+            # both the lattice points and the bridges dried
+            self.assertGreater(last["f_dry[1]"], 0.0)
+            self.assertGreater(last["f_dry[2]"], 0.0)
+            self.assertAlmostEqual((last["f_dry[1]"] + last["f_dry[2]"]) / last["f_dry"], 1.0,
+                                   places=13)
 
     def test_same_drops_for_every_rank_count(self):
         reference = self.rows[1]

@@ -1,8 +1,8 @@
 """Spray nozzles and drying on a moving, sheared bed with real bridges, on 1, 2 and 4 MPI ranks
 (in.spray): the budget's total (particles + bridges + walls + removed - added + to_walls +
 evaporated - sprayed) stays constant to round-off while both nozzles spray and the beads
-dry, the columns agree with the fixes' own counts, and the per-atom lattice liquid is the
-same for every rank count."""
+and their bridges dry (also with newton off on 2 ranks), the columns agree with the fixes'
+own counts, and the per-atom lattice liquid is the same for every rank count."""
 import os
 import tempfile
 import unittest
@@ -29,6 +29,10 @@ class SprayParallel(unittest.TestCase):
             cls.rows[nprocs] = read_thermo(log)
             cls.dumps[nprocs] = read_dump(os.path.join(cls.tmp.name, out + ".dump"),
                                           as_text=True)
+        # newton off: two ranks hold each bridge across their boundary and dry it alike
+        log = run_lammps("in.spray", 2, cls.tmp.name, "log.newton_off",
+                         {"data": data, "out": "newton_off", "newton": "off"}, timeout=900)
+        cls.newton_off = read_thermo(log)
 
     @classmethod
     def tearDownClass(cls):
@@ -44,6 +48,14 @@ class SprayParallel(unittest.TestCase):
                 total = (row[PARTICLES] + row[BRIDGES] + row[WALLS] + row[REMOVED] - row[ADDED] +
                          row[TO_WALLS] + row[EVAPORATED] - row[SPRAYED])
                 self.assertAlmostEqual(total / row[TOTAL], 1.0, places=13)
+
+    def test_budget_holds_with_newton_off(self):
+        rows = self.newton_off
+        initial = rows[0][TOTAL]
+        worst = max(abs(row[TOTAL] - initial) / initial for row in rows)
+        self.assertLess(worst, 1e-13, "newton off: total drifts by %.3g" % worst)
+        self.assertGreater(rows[-1]["f_dry[2]"], 0.0)
+        self.assertGreater(rows[-1]["c_pb[1]"], 10)
 
     def test_sources_and_sinks_were_active(self):
         for nprocs, rows in self.rows.items():

@@ -52,6 +52,9 @@ struct FastContactInput {
 // force on i and the torques on i and j (torque_j only for pairs)
 struct FastContactResult {
   double forces[3], torque_i[3], torque_j[3];
+  // relative velocity of the surfaces at the contact, i's less j's: its component along
+  // nx = (x_i - x_j) / r and its tangential part with the rotation (for the viscous force)
+  double vnnr, vtr[3];
 };
 
 namespace FastContact {
@@ -105,7 +108,8 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     nx[d] = rinv * in.dx[d];
   }
   const double vnnr = dot(vr, nx);
-  double wr[3], wr_x_n[3], vtr[3];
+  double wr[3], wr_x_n[3];
+  double *vtr = out.vtr;
   for (int d = 0; d < 3; ++d) wr[d] = in.radi * in.omegai[d] + in.radj * in.omegaj[d];
   cross(wr, nx, wr_x_n);
   for (int d = 0; d < 3; ++d) {
@@ -113,6 +117,7 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     const double vt = vr[d] - vn;
     vtr[d] = vt - wr_x_n[d];
   }
+  out.vnnr = vnnr;
 
   // normal force and damping
   const double contact_radius = sqrt(dR);

@@ -827,6 +827,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       double fpair[3] = {0.0, 0.0, 0.0};
       double dx[3];
       double rinv;
+      // the inlined law's result, also the relative velocity for the viscous force (null:
+      // the generic law ran, or apart)
+      GranularLiquid::FastContactResult fast;
+      const GranularLiquid::FastContactResult *fast_done = nullptr;
       // the dry contact: as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026), effective mass,
       // model call, torques and forces, with the inlined law where chosen
       if (contact) {
@@ -841,7 +845,6 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         if (mask[i] & freeze_group_bit) meff = mj;
         if (mask[j] & freeze_group_bit) meff = mi;
         double *torquesi, *torquesj;
-        GranularLiquid::FastContactResult fast;
         if (fast_law) {
           // the same law inlined (granular_fast_contact.h): no virtual calls, no copies
           dx[0] = delx;
@@ -863,6 +866,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           in.history_update = history_update;
           in.history = history;
           GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
+          fast_done = &fast;
           for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
           rinv = 1.0 / in.r;
           torquesi = fast.torque_i;
@@ -915,7 +919,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           if (!history_update) cache[0] = 0.0;
           add_viscous_force(bp, i, j, dx, rinv, gap, vbridge, cache, fpair, torque[i],
                             (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
-                            contact && !bp.viscous_overlap);
+                            contact && !bp.viscous_overlap, fast_done);
         }
         // where the partner is, should it leave the simulation before the next step
         const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
@@ -986,13 +990,11 @@ void PairGranularLiquid::choose_fast_contact()
    once computed, and tangential)
 ------------------------------------------------------------------------- */
 
-void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j, const double *dx,
-                                           double rinv, double gap, double volume, double *cache,
-                                           double *fpair, double *torque_i, double *torque_j,
-                                           double factor_lj, bool skip_normal) const
+inline void PairGranularLiquid::add_viscous_force(
+    const BridgeParams &bp, int i, int j, const double *dx, double rinv, double gap, double volume,
+    double *cache, double *fpair, double *torque_i, double *torque_j, double factor_lj,
+    bool skip_normal, const GranularLiquid::FastContactResult *fast) const
 {
-  const double *vi = atom->v[i], *vj = atom->v[j];
-  const double *wi = atom->omega[i], *wj = atom->omega[j];
   const double ri = atom->radius[i], rj = atom->radius[j];
   const double n[3] = {-dx[0] * rinv, -dx[1] * rinv, -dx[2] * rinv};    // from i to j
   // coefficients: F_n = c_n dh/dt along n, F_t = -c_t v_t
@@ -1014,26 +1016,34 @@ void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j,
   }
   if (skip_normal) cn = 0.0;
   // velocity of i's surface relative to j's at the contact point: v_i - v_j + (ri w_i +
-  // rj w_j) x n; its normal part is -dh/dt (the rotation adds nothing along n)
-  const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
-  const double vrel[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
-                          vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
-                          vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
-  const double vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
-  // F = c_n dh/dt n - c_t (vrel - vn n) = -c_t vrel + (c_t - c_n) vn n
-  const double along = (ct - cn) * vn;
-  const double f[3] = {along * n[0] - ct * vrel[0], along * n[1] - ct * vrel[1],
-                       along * n[2] - ct * vrel[2]};
-  // torques R n x F (n x F = n x F_t)
-  const double nxf[3] = {n[1] * f[2] - n[2] * f[1], n[2] * f[0] - n[0] * f[2],
-                         n[0] * f[1] - n[1] * f[0]};
-  const double si = factor_lj * ri, sj = factor_lj * rj;
+  // rj w_j) x n, its normal part vn = v_rel . n = -dh/dt (the rotation adds nothing along
+  // n) and its tangential part v_t; the inlined dry law has both already (its nx = -n)
+  double vn, vt[3];
+  if (fast) {
+    vn = -fast->vnnr;
+    for (int d = 0; d < 3; ++d) vt[d] = fast->vtr[d];
+  } else {
+    const double *vi = atom->v[i], *vj = atom->v[j];
+    const double *wi = atom->omega[i], *wj = atom->omega[j];
+    const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
+    const double vrel[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
+                            vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
+                            vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
+    vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
+    for (int d = 0; d < 3; ++d) vt[d] = vrel[d] - vn * n[d];
+  }
+  // F = c_n dh/dt n - c_t v_t = -c_n vn n - c_t v_t; torques R n x F = -c_t R n x v_t
+  const double fn = -cn * vn;
+  const double f[3] = {fn * n[0] - ct * vt[0], fn * n[1] - ct * vt[1], fn * n[2] - ct * vt[2]};
+  const double nxv[3] = {n[1] * vt[2] - n[2] * vt[1], n[2] * vt[0] - n[0] * vt[2],
+                         n[0] * vt[1] - n[1] * vt[0]};
+  const double si = -ct * factor_lj * ri, sj = -ct * factor_lj * rj;
   for (int d = 0; d < 3; ++d) {
     fpair[d] += f[d];
-    torque_i[d] += si * nxf[d];
+    torque_i[d] += si * nxv[d];
   }
   if (torque_j)
-    for (int d = 0; d < 3; ++d) torque_j[d] += sj * nxf[d];
+    for (int d = 0; d < 3; ++d) torque_j[d] += sj * nxv[d];
 }
 
 /* ----------------------------------------------------------------------

@@ -186,7 +186,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   void process_events();
   void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
                          double gap, double volume, double *cache, double *fpair, double *torque_i,
-                         double *torque_j, double factor_lj, bool skip_normal) const;
+                         double *torque_j, double factor_lj, bool skip_normal,
+                         const GranularLiquid::FastContactResult *fast) const;
 
   // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
   // those touching, or within the skin of contact, when it was built (no atom moves more

@@ -14,14 +14,14 @@
    act until the rupture distance and return their liquid as drops.
 
    Liquid is only ever moved by the owner of a particle. Formation and rupture
-   events are found by one copy of each pair (the "master" copy), gathered on
-   all ranks and processed in the order of the atom IDs, so that results do
-   not depend on the neighbor order or the number of ranks.
+   events are found by one copy of each pair (the "master" copy) in the first
+   force pass, and applied by the owners in the order of the atom IDs
+   (BridgeEventEngine), so that results do not depend on the neighbor order or
+   the number of ranks. The particles' surface liquid is taken and returned
+   through SurfaceLiquid.
 ------------------------------------------------------------------------- */
 
 #include "pair_granular_liquid.h"
-
-#include "granular_fast_contact_choice.h"
 
 #include "atom.h"
 #include "atom_vec_sphere_liquid.h"
@@ -36,14 +36,14 @@
 #include "force.h"
 #include "gran_sub_mod_normal.h"
 #include "granular_fast_contact_choice.h"
+#include "granular_liquid_event_engine.h"
 #include "granular_liquid_settings.h"
+#include "granular_liquid_surface.h"
 #include "granular_model.h"
 #include "input.h"
 #include "liquid_bridge_laws.h"
 #include "liquid_bridge_table.h"
 #include "liquid_bridge_volume.h"
-#include "liquid_drop.h"
-#include "liquid_lattice.h"
 #include "liquid_sum.h"
 #include "liquid_transfer.h"
 #include "liquid_viscous.h"
@@ -73,13 +73,10 @@ using MathConst::RAD2DEG;
 
 namespace GL = GranularLiquid;
 
-// event records exchanged between ranks: kind, tag_lo, tag_hi, n (lo -> hi, world), a, b,
-// type_lo, type_hi; a, b = radii of lo and hi (formation) or their shares (rupture). Atom
-// IDs travel as the bits of a tagint (ubuf), exact for any ID size
-static constexpr int EVENT_SIZE = 10;
-static constexpr int CONTRIBUTION_SIZE = 3;    // tag of the giver, tag of its partner, volume
-static constexpr double RUPTURE = 0.0;         // ruptures are processed before formations
-static constexpr double FORMATION = 1.0;
+// the event records of the first force pass, in the layout the event engine reads
+static constexpr int EVENT_SIZE = BridgeEventEngine::EVENT_SIZE;
+static constexpr double RUPTURE = BridgeEventEngine::RUPTURE;
+static constexpr double FORMATION = BridgeEventEngine::FORMATION;
 enum { NBRIDGES, VBRIDGES, NFORMED, NRUPTURED, NCLIPPED, NOUTSIDE, NRELEASED, NEXTRA };
 
 // exact tables cover V up to this multiple of the larger radius cubed (the solver's checked
@@ -94,10 +91,10 @@ static constexpr char HISTORY_FIX_ID[] = "NEIGH_HISTORY_GRANULAR_LIQUID";
 /* ---------------------------------------------------------------------- */
 
 PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
-    PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0), npoints(0),
-    avec_liquid(nullptr), max_liquid_type(nullptr), id_guard(nullptr), ledger(nullptr),
-    events_fix(nullptr), id_events(nullptr), nclipped_run_start(0.0), nreleased(0.0),
-    attribution(nullptr), nmax_attribution(0), fast_contact_enabled(true),
+    PairGranular(lmp), params(nullptr), wetting(nullptr), granular_history(0),
+    max_liquid_type(nullptr), id_guard(nullptr), ledger(nullptr), events_fix(nullptr),
+    id_events(nullptr), nclipped_run_start(0.0), surface_liquid(lmp, *this),
+    event_engine(lmp, *this), attribution(nullptr), nmax_attribution(0), fast_contact_enabled(true),
     fast_contact_pending(true)
 {
   cite_granular_liquid(lmp);
@@ -285,11 +282,9 @@ void PairGranularLiquid::parse_liquid(int narg, char **arg, int iarg, int ilo, i
 void PairGranularLiquid::init_style()
 {
   auto *avec = AtomVecSphereLiquid::require(lmp, "Pair style granular/liquid:");
-  avec_liquid = avec;
-  npoints = avec->get_npoints();
+  surface_liquid.init(avec);
+  const int npoints = surface_liquid.lattice_points();
   newton_pair_now = force->newton_pair;
-  if (!lattice || lattice->size() != npoints)
-    lattice = std::make_unique<GL::FibonacciLattice>(npoints);
   if (comm->ghost_velocity == 0)
     error->all(FLERR,
                "Pair style granular/liquid: requires ghost atoms store velocity: use "
@@ -545,13 +540,6 @@ void PairGranularLiquid::report_clipped_bridges()
 
 /* ---------------------------------------------------------------------- */
 
-bool PairGranularLiquid::uses_lattice(int type) const
-{
-  if (npoints <= 1) return false;
-  if (wetting && wetting[type] == BridgeParams::WETTING_FILM) return false;
-  return true;
-}
-
 /* ----------------------------------------------------------------------
    the rows (volumes) of a new exact table are solved by the ranks in turn, row k by rank
    k % nprocs, and summed over the ranks (the other ranks' rows are zero: the sum is exact):
@@ -765,7 +753,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     active_start[inum] = (int) active_jj.size();
     // on one rank, a step without events has nothing to move or apply (most steps); with
     // several, another rank may have found one for an atom of this rank
-    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty()) process_events();
+    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty())
+      event_engine.process_events();
   }
   // pass 2 visits what pass 1 kept (all candidates during setup, when pass 1 does not run)
   const int *visit_start = history_update ? active_start.data() : candidate_start.data();
@@ -944,7 +933,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   pvector[NRUPTURED] = ledger->local(FixLiquidLedger::BRIDGES_RUPTURED);
   pvector[NCLIPPED] = ledger->local(FixLiquidLedger::BRIDGES_CLIPPED);
   pvector[NOUTSIDE] = noutside;
-  pvector[NRELEASED] = nreleased;
+  pvector[NRELEASED] = event_engine.released();
 }
 
 /* ----------------------------------------------------------------------
@@ -1067,232 +1056,6 @@ void PairGranularLiquid::find_candidates()
 }
 
 /* ----------------------------------------------------------------------
-   the events found by the master copies of the pairs go to the owners of the two particles
-   (reverse communication through the neighbor ranks); each owner applies the events of its
-   particles in the order (ruptures, then formations) x partner ID, whatever rank found them;
-   the contributions to new bridges go back to the ghost copies (forward communication), so
-   that every copy of the pair's history gets the bridge. No collective call
-------------------------------------------------------------------------- */
-
-void PairGranularLiquid::process_events()
-{
-  events_fix->to_owners();
-
-  const int nlocal = atom->nlocal;
-  tagint *tag = atom->tag;
-  owned_events.clear();
-  for (int i : events_fix->atoms_with_records()) {
-    if (i >= nlocal) continue;
-    for (int k = events_fix->first(i); k >= 0; k = events_fix->next(k)) {
-      const double *rec = events_fix->record(k);
-      const auto lo = (tagint) ubuf(rec[1]).i, hi = (tagint) ubuf(rec[2]).i;
-      const int kind = (rec[0] == FORMATION) ? 1 : 0;
-      owned_events.push_back({{kind, tag[i] == lo ? hi : lo}, k});
-    }
-  }
-  // by owned atom, then kind and partner ID
-  std::sort(owned_events.begin(), owned_events.end(), [this, tag](const auto &a, const auto &b) {
-    const tagint ta = tag[events_fix->atom_of(a.second)], tb = tag[events_fix->atom_of(b.second)];
-    if (ta != tb) return ta < tb;
-    return a.first < b.first;
-  });
-
-  contributions.clear();
-  for (const auto &ev : owned_events) {
-    const double *rec = events_fix->record(ev.second);
-    const int i = events_fix->atom_of(ev.second);
-    const auto lo = (tagint) ubuf(rec[1]).i, hi = (tagint) ubuf(rec[2]).i;
-    const bool i_is_lo = tag[i] == lo;
-    const int type_lo = (int) rec[8], type_hi = (int) rec[9];
-    const double sign = i_is_lo ? 1.0 : -1.0;
-    const double n_to_partner[3] = {sign * rec[3], sign * rec[4], sign * rec[5]};
-    if (rec[0] == FORMATION) {
-      const double c = cap_contribution(i, n_to_partner, i_is_lo ? rec[7] : rec[6]);
-      contributions.insert(contributions.end(),
-                           {(double) i, ubuf(tag[i]).d, ubuf(i_is_lo ? hi : lo).d, c});
-    } else {
-      // the rank holding the master copy counts the rupture
-      if (set_bridge(lo, hi, 0.0, 0.0, true) > 0) {
-        ledger->book(FixLiquidLedger::BRIDGES_RUPTURED, 1.0);
-        if (rec[0] > RUPTURE) ledger->book(FixLiquidLedger::BRIDGES_CLIPPED, 1.0);
-      }
-      if (i_is_lo)
-        deposit(i, n_to_partner, rec[6], params[type_lo][type_hi].theta_i);
-      else
-        deposit(i, n_to_partner, rec[7], params[type_hi][type_lo].theta_i);
-    }
-  }
-
-  // every copy of a new bridge needs both contributions: (self, partner, c) to the ghosts
-  events_fix->clear(CONTRIBUTION_SIZE);
-  for (size_t m = 0; m < contributions.size(); m += 4) {
-    const double rec[CONTRIBUTION_SIZE] = {contributions[m + 1], contributions[m + 2],
-                                           contributions[m + 3]};
-    events_fix->attach((int) contributions[m], rec);
-  }
-  events_fix->to_ghosts();
-
-  for (size_t m = 0; m < contributions.size(); m += 4) {
-    const auto self = (tagint) ubuf(contributions[m + 1]).i;
-    const auto partner = (tagint) ubuf(contributions[m + 2]).i;
-    const double c_self = contributions[m + 3];
-    double c_partner = 0.0;
-    bool found = false;
-    const int j = atom->map(partner);
-    for (int k = (j >= 0) ? events_fix->first(j) : -1; k >= 0 && !found; k = events_fix->next(k)) {
-      const double *rec = events_fix->record(k);
-      if ((tagint) ubuf(rec[0]).i == partner && (tagint) ubuf(rec[1]).i == self) {
-        c_partner = rec[2];
-        found = true;
-      }
-    }
-    // a rank that holds the owned atom but no copy of the pair need not see the partner
-    if (!found) {
-      if (holds_pair(atom->map(self), partner))
-        error->one(FLERR,
-                   "Pair style granular/liquid: the contribution of atom {} to its new bridge "
-                   "with atom {} did not arrive; is the ghost cutoff shorter than the pair "
-                   "cutoff?",
-                   partner, self);
-      continue;
-    }
-    const bool self_is_lo = self < partner;
-    const double c_lo = self_is_lo ? c_self : c_partner, c_hi = self_is_lo ? c_partner : c_self;
-    if (set_bridge(self_is_lo ? self : partner, self_is_lo ? partner : self, c_lo, c_hi, false) > 0)
-      ledger->book(FixLiquidLedger::BRIDGES_FORMED, 1.0);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-bool PairGranularLiquid::holds_pair(int i, tagint partner) const
-{
-  if (i < 0 || i >= atom->nlocal) return false;
-  const int *jlist = list->firstneigh[i];
-  for (int jj = 0; jj < list->numneigh[i]; jj++)
-    if (atom->tag[jlist[jj] & NEIGHMASK] == partner) return true;
-  return false;
-}
-
-/* ----------------------------------------------------------------------
-   set the bridge liquid in every copy of pair (lo, hi) held by this rank;
-   zero_all: the bridge ruptured, clear the whole history and the touch flag
-------------------------------------------------------------------------- */
-
-int PairGranularLiquid::set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all)
-{
-  int nchanged = 0;
-  const int nlocal = atom->nlocal;
-  tagint *tag = atom->tag;
-  int *type = atom->type;
-  double *radius = atom->radius;
-  double **x = atom->x;
-  for (const tagint self : {lo, hi}) {
-    const int i = atom->map(self);
-    if (i < 0 || i >= nlocal) continue;
-    const tagint other = (self == lo) ? hi : lo;
-    int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (tag[j] != other) continue;
-      double *history = &fix_history->firstvalue[i][size_history * jj];
-      const double *held = history + granular_history;
-      const bool was_bridged = held[SLOT_LO] + held[SLOT_HI] > 0.0;
-      const bool master = is_master_copy(i, j);
-      if (zero_all) {
-        if (master && was_bridged) ++nchanged;
-        for (int k = 0; k < size_history; ++k) history[k] = 0.0;
-        fix_history->firstflag[i][jj] = 0;
-      } else {
-        double *liq = history + granular_history;
-        liq[SLOT_LO] = c_lo;
-        liq[SLOT_HI] = c_hi;
-        liq[SLOT_VISC_NORMAL] = 0.0;    // a new bridge (or none): new coefficients
-        const double vbridge = c_lo + c_hi;
-        if (master && !was_bridged && vbridge > 0.0) ++nchanged;
-        if (vbridge > 0.0) {
-          const int itype = atom->type[i], jtype = atom->type[j];
-          const double ri = atom->radius[i], rj = atom->radius[j];
-          const BridgeParams &bp = params[itype][jtype];
-          bool outside = false;
-          liq[SLOT_FORCE_CONTACT] = capillary_force(itype, jtype, 0.0, vbridge, ri, rj, outside);
-          liq[SLOT_RUPTURE] = rupture_distance(itype, jtype, vbridge, ri, rj);
-          liq[SLOT_OUTSIDE] = outside ? 1.0 : 0.0;
-          // the split at rupture depends only on the volume and the particles
-          const bool i_is_lo = self == lo;
-          const int jlo = i_is_lo ? i : j, jhi = i_is_lo ? j : i;
-          double v_lo, v_hi;
-          split(type[jlo], type[jhi], vbridge, radius[jlo], radius[jhi], c_lo, c_hi, v_lo, v_hi);
-          liq[SLOT_SHARE_LO] = v_lo;
-          const double sign = i_is_lo ? -1.0 : 1.0;
-          double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-          const double rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
-          for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = sign * dx[d] * rinv;
-        }
-      }
-    }
-  }
-  return nchanged;
-}
-
-/* ----------------------------------------------------------------------
-   take the liquid for a new bridge from owned atom i, whose partner (radius r_partner)
-   lies in world direction n: the lattice points inside the Shi-McCarthy cap, or the cap's
-   share of a uniform film
-------------------------------------------------------------------------- */
-
-double PairGranularLiquid::cap_contribution(int i, const double *n_world, double r_partner)
-{
-  return take_cap(i, n_world, GL::shi_mccarthy_cos_cap_angle(atom->radius[i], r_partner));
-}
-
-/* ---------------------------------------------------------------------- */
-
-double PairGranularLiquid::take_cap(int i, const double *n_world, double cos_alpha)
-{
-  if (!avec_liquid) avec_liquid = AtomVecSphereLiquid::require(lmp, "Pair style granular/liquid:");
-  double *liq = avec_liquid->get_liquid()[i];
-  if (!uses_lattice(atom->type[i])) {
-    const double fraction = 0.5 * (1.0 - cos_alpha);
-    double taken = 0.0;
-    for (int k = 0; k < npoints; ++k) {
-      const double share = fraction * liq[k];
-      liq[k] -= share;
-      taken += share;
-    }
-    return taken;
-  }
-  double world_to_body[3][3], n_body[3];
-  MathExtra::quat_to_mat_trans(atom->quat[i], world_to_body);
-  MathExtra::matvec(world_to_body, n_world, n_body);
-  return GL::take_cap_liquid(*lattice, liq, n_body, cos_alpha, scratch_indices);
-}
-
-/* ----------------------------------------------------------------------
-   return volume to owned atom i as a drop centred on world direction n
-   (film particles and perfectly wetting surfaces: spread over the whole surface)
-------------------------------------------------------------------------- */
-
-void PairGranularLiquid::deposit(int i, const double *n_world, double volume, double theta)
-{
-  if (!(volume > 0.0)) return;
-  if (!avec_liquid) avec_liquid = AtomVecSphereLiquid::require(lmp, "Pair style granular/liquid:");
-  double *liq = avec_liquid->get_liquid()[i];
-  if (!uses_lattice(atom->type[i]) || !(theta > 0.0)) {
-    GL::spread_uniformly(volume, npoints, liq);
-    return;
-  }
-  const int itype = atom->type[i];
-  double world_to_body[3][3], n_body[3];
-  MathExtra::quat_to_mat_trans(atom->quat[i], world_to_body);
-  MathExtra::matvec(world_to_body, n_world, n_body);
-  GL::deposit_drop(*lattice, n_body, atom->radius[i], theta, volume,
-                   static_cast<GL::DropShapeMode>(params[itype][itype].drop_mode), liq,
-                   scratch_indices, scratch_weights);
-}
-
-/* ----------------------------------------------------------------------
    history transfer between the two atoms of a pair: the dry model's values change sign,
    the bridge liquid (given by lower / higher ID, a symmetric quantity) does not
 ------------------------------------------------------------------------- */
@@ -1402,83 +1165,6 @@ double PairGranularLiquid::departing_liquid(int i)
     own += (atom->tag[i] < partner[m]) ? liq[SLOT_SHARE_LO] : vbridge - liq[SLOT_SHARE_LO];
   }
   return own;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairGranularLiquid::swap_bridge_sides(double *values) const
-{
-  double *liq = values + granular_history;
-  const double vbridge = liq[SLOT_LO] + liq[SLOT_HI];
-  std::swap(liq[SLOT_LO], liq[SLOT_HI]);
-  liq[SLOT_SHARE_LO] = vbridge - liq[SLOT_SHARE_LO];
-  for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = -liq[SLOT_NX + d];
-}
-
-/* ----------------------------------------------------------------------
-   queue owned atom i's share of the bridge in history entry values; the drop lands towards
-   where the partner was last seen. Queued releases are applied in ID order by
-   release_unreachable_bridges(), so that the result does not depend on the entry order
-------------------------------------------------------------------------- */
-
-void PairGranularLiquid::release_bridge_side(int i, tagint partner_tag, double *values,
-                                             bool i_is_lo)
-{
-  double *liq = values + granular_history;
-  const double vbridge = liq[SLOT_LO] + liq[SLOT_HI];
-  if (!(vbridge > 0.0)) return;
-  Release r;
-  r.i = i;
-  r.self = atom->tag[i];
-  r.partner = partner_tag;
-  r.volume = i_is_lo ? liq[SLOT_SHARE_LO] : vbridge - liq[SLOT_SHARE_LO];
-  for (int d = 0; d < 3; ++d) r.n[d] = (i_is_lo ? 1.0 : -1.0) * liq[SLOT_NX + d];
-  releases.push_back(r);
-  for (int k = granular_history; k < size_history; ++k) values[k] = 0.0;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairGranularLiquid::release_unreachable_bridges()
-{
-  if (!fix_history || !fix_history->get_npartner() || !params) {
-    releases.clear();
-    return;
-  }
-  int *npartner = fix_history->get_npartner();
-  tagint **partner = fix_history->get_partner();
-  double **values = fix_history->get_valuepartner();
-  const int dnum = fix_history->get_dnum();
-  double **x = atom->x;
-  tagint *tag = atom->tag;
-  int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; ++i) {
-    for (int m = 0; m < npartner[i]; ++m) {
-      double *entry = values[i] + dnum * m;
-      const double *liq = entry + granular_history;
-      if (!(liq[SLOT_LO] + liq[SLOT_HI] > 0.0)) continue;
-      const tagint p = partner[i][m];
-      int j = (p > 0) ? atom->map(p) : -1;
-      if (j >= 0) {
-        // every pair within the neighbor cutoff is in the new list: its bridge goes on
-        j = domain->closest_image(i, j);
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        if (dx * dx + dy * dy + dz * dz < neighbor->cutneighsq[type[i]][type[j]]) continue;
-      }
-      release_bridge_side(i, p, entry, tag[i] < p);
-    }
-  }
-  if (releases.empty()) return;
-  std::sort(releases.begin(), releases.end(), [](const Release &a, const Release &b) {
-    return std::make_pair(a.self, a.partner) < std::make_pair(b.self, b.partner);
-  });
-  for (const Release &r : releases) {
-    const int itype = atom->type[r.i];
-    deposit(r.i, r.n, r.volume, params[itype][itype].theta_i);
-    nreleased += 1.0;
-  }
-  releases.clear();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1597,6 +1283,6 @@ double PairGranularLiquid::memory_usage()
 {
   double bytes = PairGranular::memory_usage();
   bytes += (double) nmax_attribution * sizeof(double);
-  bytes += (double) contributions.capacity() * sizeof(double);
+  bytes += event_engine.memory_usage();
   return bytes;
 }

@@ -18,21 +18,22 @@ PairStyle(granular/liquid,PairGranularLiquid);
 
 #include "atom.h"
 #include "granular_fast_contact.h"
+#include "granular_liquid_event_engine.h"
 #include "granular_liquid_settings.h"
+#include "granular_liquid_surface.h"
 #include "liquid_bridge_provider.h"
 #include "liquid_holder.h"
 #include "pair_granular.h"
 
-#include <memory>
+#include <string>
 #include <vector>
-
-namespace GranularLiquid {
-class FibonacciLattice;
-}    // namespace GranularLiquid
 
 namespace LAMMPS_NS {
 
 class PairGranularLiquid : public PairGranular, public LiquidHolder {
+  // the event engine works on the pair style's neighbor list, history and settings
+  friend class BridgeEventEngine;
+
  public:
   PairGranularLiquid(class LAMMPS *);
   ~PairGranularLiquid() override;
@@ -60,13 +61,16 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // between runs): each owned atom takes back its own share as a drop towards where the
   // partner was, as at a rupture; called after every neighbor list build, before the
   // history fix restores the per-pair values from the per-atom ones
-  void release_unreachable_bridges();
+  void release_unreachable_bridges() { event_engine.release_unreachable_bridges(); }
   // one side's release of a bridge held in a per-atom history entry (values) of owned atom
   // i with partner_tag: i takes its share (applied by the next
   // release_unreachable_bridges()); the entry's liquid is cleared
-  void release_bridge_side(int i, tagint partner_tag, double *values, bool i_is_lo);
+  void release_bridge_side(int i, tagint partner_tag, double *values, bool i_is_lo)
+  {
+    event_engine.release_bridge_side(i, partner_tag, values, i_is_lo);
+  }
   // the liquid values of a history entry after the two atoms' IDs changed order
-  void swap_bridge_sides(double *values) const;
+  void swap_bridge_sides(double *values) const { event_engine.swap_bridge_sides(values); }
   class FixNeighHistory *history_fix() const { return fix_history; }
   // at the end of a run: warn if bridges ruptured at the neighbor cutoff during it
   void report_clipped_bridges();
@@ -74,19 +78,27 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // liquid-bridge model of one type pair (theta_i: surface of the first type)
   using BridgeParams = LiquidBridgeSettings;
 
-  // particle-side liquid operations, also used by the liquid wall fixes (owned atoms only):
+  // particle-side liquid operations (granular_liquid_surface.h), also used by the liquid
+  // wall fixes and fix liquid/spray (owned atoms only):
   // take the liquid of the cap of half angle alpha (cos_alpha) around world direction n
   // (lattice) or the cap's share (1 - cos alpha)/2 of every point (film); return it
-  double take_cap(int i, const double *n_world, double cos_alpha);
+  double take_cap(int i, const double *n_world, double cos_alpha)
+  {
+    return surface_liquid.take_cap(i, n_world, cos_alpha);
+  }
   // add volume as a drop around world direction n (lattice, theta > 0) or spread it evenly
-  void deposit(int i, const double *n_world, double volume, double theta);
+  void deposit(int i, const double *n_world, double volume, double theta)
+  {
+    surface_liquid.deposit(i, n_world, volume, theta);
+  }
   // per-type particle properties given in the I I pair_coeff
-  bool uses_lattice(int type) const;
+  bool uses_lattice(int type) const { return surface_liquid.uses_lattice(type); }
   double particle_contact_angle(int type) const { return params[type][type].theta_i; }
-  int lattice_points() const { return npoints; }
+  int lattice_points() const { return surface_liquid.lattice_points(); }
   // the liquid settings of type pair (i, j) and the wetting of a type, as used by the run
+  // (the default wetting before any pair_coeff)
   const BridgeParams &liquid_settings(int i, int j) const { return params[i][j]; }
-  int wetting_of(int type) const { return wetting[type]; }
+  int wetting_of(int type) const { return wetting ? wetting[type] : BridgeParams::WETTING_DEFAULT; }
   // the exact Young-Laplace tables of this run, shared with the liquid wall fixes
   GranularLiquid::BridgeTableCache &bridge_tables() { return table_cache; }
   // solves the rows of a new exact table on all ranks in turn (collective, set-up only)
@@ -119,11 +131,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   };
 
   BridgeParams **params;
-  int *wetting;            // per type: film or lattice
-  int granular_history;    // history values of the dry contact model (before ours)
-  int npoints;             // lattice points per particle
-  class AtomVecSphereLiquid *avec_liquid;    // set at init: the events use it often
-  std::unique_ptr<GranularLiquid::FibonacciLattice> lattice;
+  int *wetting;               // per type: film or lattice
+  int granular_history;       // history values of the dry contact model (before ours)
   double *max_liquid_type;    // largest liquid on one particle, per type, at init
   char *id_guard;             // internal fix that keeps write_restart from losing bridges
 
@@ -133,27 +142,18 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   class FixLiquidBridgeEvents *events_fix;
   char *id_events;
   double nclipped_run_start;
-  // bridge sides released because the partner left or was out of reach (this rank)
-  double nreleased;
-  struct Release {
-    tagint self, partner;
-    int i;
-    double volume, n[3];
-  };
-  std::vector<Release> releases;
 
-  // the events of the owned atoms in the order they are applied, and the contributions of
-  // owned atoms to new bridges
-  std::vector<std::pair<std::pair<int, tagint>, int>> owned_events;
-  std::vector<double> contributions;
-  std::vector<int> scratch_indices;
-  std::vector<double> scratch_weights;
+  // the particles' surface liquid (film or lattice): taken by new bridges, given back by
+  // ruptured ones
+  SurfaceLiquid surface_liquid;
+  // applies the bridge events that pass 1 of compute() finds; releases unreachable bridges
+  BridgeEventEngine event_engine;
+
   double *attribution;    // per-atom scratch for attribute_liquid()
   int nmax_attribution;
 
   void allocate_liquid();
   void parse_liquid(int, char **, int, int, int, int, int);
-  double cap_contribution(int i, const double *n_world, double r_partner);
   // the bridge laws of every ordered type pair (index i * (ntypes + 1) + j), configured at
   // init; the exact tables they use come from table_cache, kept across runs while in use
   std::vector<GranularLiquid::BridgeLawProvider> laws;
@@ -181,7 +181,6 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   {
     law(itype, jtype).split(volume, ri, rj, ci, cj, vi, vj);
   }
-  void process_events();
   void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
                          double gap, double volume, double *cache, double *fpair, double *torque_i,
                          double *torque_j, double factor_lj, bool skip_normal) const;
@@ -196,10 +195,6 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // ones pass 2 can act on, since events never mark a pair apart as touching
   std::vector<int> active_start, active_jj;
   void find_candidates();
-  // returns the number of master copies that got or lost a bridge by it (0 or 1)
-  int set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
-  // owned atom i has a copy of the pair with partner in its neighbor list
-  bool holds_pair(int i, tagint partner) const;
   // one copy of each pair decides on events: with newton off a pair of an owned and a ghost
   // atom is held by two ranks, and the one owning the lower ID decides
   bool is_master_copy(int i, int j) const

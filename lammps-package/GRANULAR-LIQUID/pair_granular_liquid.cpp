@@ -396,6 +396,9 @@ void PairGranularLiquid::init_style()
   std::vector<double> rad_dynamic(ntypes + 1, 0.0), rad_frozen(ntypes + 1, 0.0);
   std::vector<double> liquid_one(ntypes + 1, 0.0);
   std::vector<double> rad_min(ntypes + 1, BIG_RADIUS);
+  // for the liquid wall fixes' tables: the largest radius of the atoms present (no fix pour)
+  // and the largest surface liquid of one atom (no bridge shares)
+  std::vector<double> rad_atoms(ntypes + 1, 0.0), surface_one(ntypes + 1, 0.0);
   for (auto &ifix : modify->get_fix_by_style("^pour|^deposit")) {
     for (int t = 1; t <= ntypes; t++) {
       int itype = t;
@@ -413,12 +416,28 @@ void PairGranularLiquid::init_style()
       rad_dynamic[t] = std::max(rad_dynamic[t], atom->radius[i]);
     // what the particle holds, and gets back when its bridges rupture
     double sum = departing_liquid(i);
-    for (int k = 0; k < npoints; ++k) sum += liquid[i][k];
+    double surface = 0.0;
+    for (int k = 0; k < npoints; ++k) {
+      sum += liquid[i][k];
+      surface += liquid[i][k];
+    }
     liquid_one[t] = std::max(liquid_one[t], sum);
+    rad_atoms[t] = std::max(rad_atoms[t], atom->radius[i]);
+    surface_one[t] = std::max(surface_one[t], surface);
   }
   MPI_Allreduce(&rad_dynamic[1], &maxrad_dynamic[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&rad_frozen[1], &maxrad_frozen[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&liquid_one[1], &max_liquid_type[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  // the three per-type maxima of the liquid in one collective
+  std::vector<double> maxima(3 * ntypes), maxima_all(3 * ntypes);
+  std::copy(&liquid_one[1], &liquid_one[1] + ntypes, maxima.begin());
+  std::copy(&rad_atoms[1], &rad_atoms[1] + ntypes, maxima.begin() + ntypes);
+  std::copy(&surface_one[1], &surface_one[1] + ntypes, maxima.begin() + 2 * ntypes);
+  MPI_Allreduce(maxima.data(), maxima_all.data(), 3 * ntypes, MPI_DOUBLE, MPI_MAX, world);
+  std::copy(maxima_all.begin(), maxima_all.begin() + ntypes, &max_liquid_type[1]);
+  maxrad_atoms_type.assign(ntypes + 1, 0.0);
+  max_surface_liquid_type.assign(ntypes + 1, 0.0);
+  std::copy(maxima_all.begin() + ntypes, maxima_all.begin() + 2 * ntypes, &maxrad_atoms_type[1]);
+  std::copy(maxima_all.begin() + 2 * ntypes, maxima_all.end(), &max_surface_liquid_type[1]);
   ledger = FixLiquidLedger::find(lmp, true);
   events_fix = dynamic_cast<FixLiquidBridgeEvents *>(modify->get_fix_by_id(id_events));
   if (!ledger || !events_fix)

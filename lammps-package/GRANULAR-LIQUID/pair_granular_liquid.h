@@ -103,6 +103,11 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   GranularLiquid::BridgeTableCache &bridge_tables() { return table_cache; }
   // solves the rows of a new exact table on all ranks in turn (collective, set-up only)
   GranularLiquid::BridgeTable::RowDistributor table_row_distributor() const;
+  // per type, over all ranks at the last init: the smallest and the largest radius of the
+  // atoms present (1e300 and 0 if none) and the largest surface liquid of one atom
+  double min_atom_radius(int type) const { return minrad_type[type]; }
+  double max_atom_radius(int type) const { return maxrad_atoms_type[type]; }
+  double max_surface_liquid(int type) const { return max_surface_liquid_type[type]; }
   // pair_style keyword fast_contact (default yes): the inlined dry laws where they apply, in
   // the pair style and in the liquid wall fixes
   bool fast_contact_allowed() const { return fast_contact_enabled; }
@@ -158,7 +163,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // init; the exact tables they use come from table_cache, kept across runs while in use
   std::vector<GranularLiquid::BridgeLawProvider> laws;
   GranularLiquid::BridgeTableCache table_cache;
-  std::vector<double> minrad_type;
+  std::vector<double> minrad_type, maxrad_atoms_type, max_surface_liquid_type;
   const GranularLiquid::BridgeLawProvider &law(int itype, int jtype) const
   {
     return laws[static_cast<size_t>(itype) * (atom->ntypes + 1) + jtype];

@@ -17,7 +17,6 @@
 #include "wall_liquid_bridges.h"
 
 #include "atom.h"
-#include "atom_vec_sphere_liquid.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -386,32 +385,21 @@ void WallLiquidBridges::configure_laws(LAMMPS *lmp, const std::string &who)
                       settings.theta_i, settings.surface_tension);
   if (!settings.wet || !settings.uses_tables()) return;
 
-  auto *avec = AtomVecSphereLiquid::require(lmp, "Fix " + who + ":");
-  const int npoints = avec->get_npoints();
-  std::vector<double> rmin(ntypes + 1, 1.0e300), rmax(ntypes + 1, 0.0), rmin_all(ntypes + 1),
-      rmax_all(ntypes + 1);
-  double load = 0.0, load_all = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int t = atom->type[i];
-    rmin[t] = std::min(rmin[t], atom->radius[i]);
-    rmax[t] = std::max(rmax[t], atom->radius[i]);
-    double sum = 0.0;
-    for (int k = 0; k < npoints; ++k) sum += avec->get_liquid()[i][k];
-    load = std::max(load, sum);
-  }
-  MPI_Allreduce(&rmin[1], &rmin_all[1], ntypes, MPI_DOUBLE, MPI_MIN, lmp->world);
-  MPI_Allreduce(&rmax[1], &rmax_all[1], ntypes, MPI_DOUBLE, MPI_MAX, lmp->world);
-  MPI_Allreduce(&load, &load_all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+  // the radii and the liquid load of the atoms, as the pair style found them at its init
+  // (just before this one, with the same atoms): no collective of its own
+  double load_all = 0.0;
+  for (int t = 1; t <= ntypes; ++t) load_all = std::max(load_all, pair->max_surface_liquid(t));
 
   const double cap_share = 0.5 * (1.0 - cos_wall_cap);
   for (int t = 1; t <= ntypes; ++t) {
-    if (!(rmax_all[t] > 0.0)) continue;
-    if (rmin_all[t] < (1.0 - WALL_RADIUS_TOLERANCE) * rmax_all[t])
+    const double rmin = pair->min_atom_radius(t), rmax = pair->max_atom_radius(t);
+    if (!(rmax > 0.0)) continue;
+    if (rmin < (1.0 - WALL_RADIUS_TOLERANCE) * rmax)
       lmp->error->all(FLERR, Error::NOLASTLINE,
                       "Fix {}: the exact Young-Laplace tables need one "
                       "radius per atom type, but type {} has radii from {} to {}",
-                      who, t, rmin_all[t], rmax_all[t]);
-    const double radius = rmax_all[t];
+                      who, t, rmin, rmax);
+    const double radius = rmax;
     const double share = pair->uses_lattice(t) ? std::min(1.0, WALL_LATTICE_HEADROOM * cap_share)
                                                : cap_share;
     const double vmax = share * load_all / (1.0 - wall_share);

@@ -9,12 +9,15 @@
 
 #include "granular_fast_contact_choice.h"
 
+#include "comm.h"
 #include "gran_sub_mod.h"
 #include "gran_sub_mod_damping.h"
 #include "gran_sub_mod_normal.h"
 #include "gran_sub_mod_rolling.h"
 #include "gran_sub_mod_tangential.h"
 #include "granular_model.h"
+#include "lammps.h"
+#include "utils.h"
 
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
@@ -107,4 +110,25 @@ std::string GranularFastContact::describe(const GranularModel *model)
   if (model->sub_models[TWISTING]->name != "none")
     text += ", twisting " + model->sub_models[TWISTING]->name;
   return text;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool GranularFastContact::choose_and_report(GranularModel *model, bool allowed,
+                                            const std::string &why_disallowed, FastContactLaw &law,
+                                            std::string &report)
+{
+  std::string why_not = why_disallowed;
+  const bool fast = allowed && choose(model, law, why_not);
+  report = fmt::format("({}): {}", describe(model),
+                       fast ? "inlined fast path" : "generic GranularModel (" + why_not + ")");
+  return fast;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranularFastContact::log_if_changed(LAMMPS *lmp, const std::string &text, std::string &last)
+{
+  if (lmp->comm->me == 0 && text != last) utils::logmesg(lmp, text);
+  last = text;
 }

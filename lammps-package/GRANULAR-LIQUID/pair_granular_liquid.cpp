@@ -965,22 +965,18 @@ void PairGranularLiquid::choose_fast_contact()
   fast_contact_pending = false;
   model_is_fast.assign(nmodels, 0);
   fast_laws.assign(nmodels, GranularLiquid::FastContactLaw());
-  std::string report;
+  std::string report = "  granular/liquid dry contact law:\n";
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       const int n = types_indices[i][j];
-      std::string why_not = "fast_contact no";
-      const bool fast = fast_contact_enabled &&
-          GranularFastContact::choose(models_list[n], fast_laws[n], why_not);
+      std::string choice;
+      const bool fast = GranularFastContact::choose_and_report(
+          models_list[n], fast_contact_enabled, "fast_contact no", fast_laws[n], choice);
       model_is_fast[n] = fast ? 1 : 0;
-      report += fmt::format("    types {} {} ({}): {}\n", i, j,
-                            GranularFastContact::describe(models_list[n]),
-                            fast ? "inlined fast path" : "generic GranularModel (" + why_not + ")");
+      report += fmt::format("    types {} {} {}\n", i, j, choice);
     }
   }
-  if (comm->me == 0 && report != fast_contact_report)
-    utils::logmesg(lmp, "  granular/liquid dry contact law:\n" + report);
-  fast_contact_report = report;
+  GranularFastContact::log_if_changed(lmp, report, fast_contact_report);
 }
 
 /* ----------------------------------------------------------------------

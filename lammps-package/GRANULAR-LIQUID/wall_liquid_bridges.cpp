@@ -196,14 +196,12 @@ void WallLiquidBridges::init(LAMMPS *lmp, const std::string &who, bool dry_model
 void WallLiquidBridges::choose_fast_contact(LAMMPS *lmp, Granular_NS::GranularModel *model,
                                             const std::string &who)
 {
-  std::string why_not = "fast_contact no of the pair style";
+  std::string choice;
   fast_contact =
-      pair && pair->fast_contact_allowed() && GranularFastContact::choose(model, fast_law, why_not);
-  const std::string report =
-      fmt::format("  {} dry contact law ({}): {}\n", who, GranularFastContact::describe(model),
-                  fast_contact ? "inlined fast path" : "generic GranularModel (" + why_not + ")");
-  if (lmp->comm->me == 0 && report != fast_contact_report) utils::logmesg(lmp, report);
-  fast_contact_report = report;
+      GranularFastContact::choose_and_report(model, pair && pair->fast_contact_allowed(),
+                                             "fast_contact no of the pair style", fast_law, choice);
+  GranularFastContact::log_if_changed(lmp, fmt::format("  {} dry contact law {}\n", who, choice),
+                                      fast_contact_report);
 }
 
 /* ----------------------------------------------------------------------

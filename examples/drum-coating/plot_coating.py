@@ -6,6 +6,7 @@ the nozzle and from below. Usage:
     plot_coating.py FILM_HISTORY LATTICE_HISTORY LATTICE_FINAL_DUMP PREFIX
 writes PREFIX.history.png and PREFIX.lattice.png and prints the numbers it shows."""
 import math
+import os
 import sys
 
 import matplotlib
@@ -14,30 +15,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "tools"))
+from lammps_output import read_ave_time, read_last_dump  # noqa: E402
+
 NOZZLE = np.array([0.0, 0.0, 0.012])    # in.coating: nozzle 0 0 0.012
 
 
 def read_history(path):
-    columns, rows = None, []
-    with open(path) as handle:
-        for line in handle:
-            if line.startswith("# TimeStep"):
-                columns = line[2:].split()
-            elif line.strip() and not line.startswith("#"):
-                rows.append([float(word) for word in line.split()])
-    if columns is None or not rows:
-        raise SystemExit("no data in %s" % path)
-    data = np.array(rows)
-    return {name: data[:, i] for i, name in enumerate(columns)}
+    return {name: np.array(values) for name, values in read_ave_time(path).items()}
 
 
 def read_dump(path):
-    with open(path) as handle:
-        lines = handle.read().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-    names = lines[start - 1].split()[2:]
-    data = np.array([[float(w) for w in line.split()] for line in lines[start:]])
-    return names, data
+    names, rows = read_last_dump(path)
+    return names, np.array(rows)
 
 
 def fibonacci_lattice(npoints):

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Plots the drum example's history (fix ave/time output): kinetic energy, liquid budget and
 the additive's loading and wetted fraction. Usage: plot_drum.py HISTORY_FILE OUTPUT_PNG"""
+import os
 import sys
 
 import matplotlib
@@ -8,19 +9,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_history(path):
-    columns = None
-    rows = []
-    with open(path) as handle:
-        for line in handle:
-            if line.startswith("# TimeStep"):
-                columns = line[2:].split()
-            elif line.strip() and not line.startswith("#"):
-                rows.append([float(word) for word in line.split()])
-    if columns is None or not rows:
-        raise SystemExit("no data in %s" % path)
-    return {name: [row[i] for row in rows] for i, name in enumerate(columns)}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "tools"))
+from lammps_output import read_ave_time as read_history  # noqa: E402
 
 
 def main():

@@ -7,6 +7,7 @@ Usage: plot_mixer.py OUTPUT_PNG PREFIX[=LABEL] [PREFIX[=LABEL] ...]
   PREFIX is the `out` variable of in.mixer (files PREFIX.rsd.txt and PREFIX.qr.txt), e.g.
   plot_mixer.py mixer.png out/film="film (N'=1)" out/lattice="lattice (N'=151)"
 Prints the first and last RSD, RSD_Z and mean sample loading of each run."""
+import os
 import sys
 
 import matplotlib
@@ -14,34 +15,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "tools"))
+from lammps_output import read_ave_histo as read_histo  # noqa: E402
+from lammps_output import read_ave_time  # noqa: E402
+
 IDEAL = 0.05 / 1.125  # 5 wt.% on the filler spread over filler + additive (r_j = r_i / 2)
-
-
-def read_ave_time(path):
-    columns, rows = None, []
-    with open(path) as handle:
-        for line in handle:
-            if line.startswith("# TimeStep"):
-                columns = line[2:].split()
-            elif line.strip() and not line.startswith("#"):
-                rows.append([float(word) for word in line.split()])
-    if columns is None or not rows:
-        raise SystemExit("no data in %s" % path)
-    return {name: [row[i] for row in rows] for i, name in enumerate(columns)}
-
-
-def read_histo(path):
-    """fix ave/histo file: list of (step, coords, normalised counts)."""
-    blocks = []
-    with open(path) as handle:
-        lines = [line.split() for line in handle if line.strip() and not line.startswith("#")]
-    i = 0
-    while i < len(lines):
-        step, nbins = int(lines[i][0]), int(lines[i][1])
-        rows = lines[i + 1:i + 1 + nbins]
-        blocks.append((step, [float(r[1]) for r in rows], [float(r[3]) for r in rows]))
-        i += 1 + nbins
-    return blocks
 
 
 def main():

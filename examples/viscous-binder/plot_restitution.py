@@ -20,7 +20,11 @@ overlap (a dashpot 6 pi mu R^2 f0 / s0 in parallel with the contact); the points
 """
 import argparse
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "tools"))
+from lammps_output import read_last_dump  # noqa: E402
 
 R = 1.0e-3
 DENSITY = 2500.0
@@ -58,13 +62,9 @@ def read(log_path, dump_path):
                 volume = float(line.split()[1])
     if volume is None:
         sys.exit("no VOLUME line in %s" % log_path)
-    with open(dump_path) as handle:
-        lines = handle.read().splitlines()
-    start = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
     beads = []
-    for line in lines[start:]:
-        w = line.split()
-        kind, y, z, vz, v0 = int(w[1]), float(w[3]), float(w[4]), float(w[5]), float(w[6])
+    for w in read_last_dump(dump_path)[1]:
+        kind, y, z, vz, v0 = int(w[1]), w[3], w[4], w[5], w[6]
         series = (int(round(y / PITCH)) + 1) % 2    # 1: launched through the bridge
         beads.append({"type": kind, "series": series, "speed": -v0, "gap": z - R, "vz": vz})
     return volume, beads

@@ -317,7 +317,10 @@ void PairGranularLiquid::init_style()
                    "particle orientations; the surface liquid will not turn with the "
                    "particles");
 
-  // history layout: the dry contact model's values (shared by all models, as in pair
+  // as LAMMPS PairGranular::init_style() (LAMMPS 4 Jul 2026), up to the radii per type:
+  // history layout, neighbor request, history fix, fix freeze and fix rigid; it cannot be
+  // called since the history gets the bridge values and its fix the pair style's own ID.
+  // History layout: the dry contact model's values (shared by all models, as in pair
   // granular), then the liquid given to the bridge by the lower and the higher atom ID
   int size_max[NSUBMODELS] = {0};
   extra_svector = 0;

@@ -8,6 +8,7 @@ Usage: compare_drum.py OUTPUT_PNG [--tmax T] [--tfill T] LABEL=HISTORY_FILE [LAB
 --tmax T: the rotation time all runs are compared over (default: the shortest run's);
 --tfill T: the filling time of the runs (default 0.08 s, as in.drum). The
 rotation starts at the time of the first sample after the filling (in.drum: tfill)."""
+import os
 import sys
 
 import matplotlib

@@ -8,6 +8,7 @@ Usage: compare_drum.py OUTPUT_PNG [--tmax T] [--tfill T] LABEL=HISTORY_FILE [LAB
 --tmax T: the rotation time all runs are compared over (default: the shortest run's);
 --tfill T: the filling time of the runs (default 0.08 s, as in.drum). The
 rotation starts at the time of the first sample after the filling (in.drum: tfill)."""
+import os
 import sys
 
 import matplotlib
@@ -15,7 +16,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from plot_drum import read_history  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "tools"))
+from lammps_output import read_ave_time as read_history  # noqa: E402
 
 
 def rotation_part(history, tfill):

@@ -8,7 +8,7 @@
 ------------------------------------------------------------------------- */
 
 // The bridge event engine of pair_style granular/liquid: applies the formation and rupture
-// events that the pair style's first force pass found (liquid taken from and returned to the
+// events that the pair style's force pass found (liquid taken from and returned to the
 // particles, the bridge values written into every copy of the pair's history), and releases
 // the bridges whose partner is gone or out of reach. It works on the pair style's neighbor
 // list, history and internal fixes, so it holds a reference to the pair style.

@@ -73,7 +73,7 @@ using MathConst::RAD2DEG;
 
 namespace GL = GranularLiquid;
 
-// the event records of the first force pass, in the layout the event engine reads
+// the event records of the force pass, in the layout the event engine reads
 static constexpr int EVENT_SIZE = BridgeEventEngine::EVENT_SIZE;
 static constexpr double RUPTURE = BridgeEventEngine::RUPTURE;
 static constexpr double FORMATION = BridgeEventEngine::FORMATION;
@@ -695,94 +695,19 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
 
-  // pass 1: bridges that form or rupture in this step (master copies only); no events are
-  // looked for during setup, so that run 0 and the first step of a run agree
+  // one pass over the candidates: the forces of every pair and, in a step (not during setup,
+  // so that run 0 and the first step of a run agree), the bridge events that the master
+  // copies find. The force of a pair does not depend on the events of other pairs: a bridge
+  // that ruptures now exerts no force in this step (every copy sees that itself), and a new
+  // contact gets the force of its new bridge once the events are applied, below
   if (!history_update || neighbor->ago == 0 || candidate_start.size() != (size_t) inum + 1)
     find_candidates();
   const int *candidates = candidate_jj.data();
-
   if (history_update) {
     events_fix->clear(EVENT_SIZE);
-    active_start.resize(inum + 1);
-    active_jj.clear();
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      active_start[ii] = (int) active_jj.size();
-      int *touch = firsttouch[i];
-      double *allhistory = firsthistory[i];
-      int *jlist = firstneigh[i];
-      // held in registers: the event calls below would make the compiler reload them
-      const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
-      for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
-        const int jj = candidates[c];
-        const int j = jlist[jj] & NEIGHMASK;
-        // most pairs are apart and were apart in the last step (touch 0: no bridge either)
-        const double *xj = x[j];
-        const double dx = xj[0] - xi, dy = xj[1] - yi, dz = xj[2] - zi;
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        const double radsum = radi + radius[j];
-        const bool overlap = rsq < radsum * radsum;
-        if (!overlap && touch[jj] == 0) continue;
-        active_jj.push_back(jj);
-        // touching and already touching in the last step: neither forms nor ruptures
-        if (overlap && touch[jj] != 0) continue;
-        if (!is_master_copy(i, j)) continue;
-        const BridgeParams &bp = params[type[i]][type[j]];
-        if (!bp.wet) continue;
-        const double *liq = &allhistory[size_history * jj + granular_history];
-        const double vbridge = liq[0] + liq[1];
-        // most visited pairs are bridged contacts that stay so: no event, no geometry needed
-        const bool may_form = overlap && touch[jj] == 0 && vbridge <= 0.0;
-        const bool may_rupture = !overlap && vbridge > 0.0;
-        if (!may_form && !may_rupture) continue;
-        const double r = sqrt(rsq);
-        const double gap = r - radsum;
-        const bool i_is_lo = tag[i] < tag[j];
-        const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
-        const double sign = (i_is_lo ? 1.0 : -1.0) / r;
-        const double n_lo_hi[3] = {sign * dx, sign * dy, sign * dz};
-
-        if (may_form) {
-          const double rec[EVENT_SIZE] = {
-              FORMATION,  ubuf(tag[lo]).d, ubuf(tag[hi]).d, n_lo_hi[0],        n_lo_hi[1],
-              n_lo_hi[2], radius[lo],      radius[hi],      (double) type[lo], (double) type[hi]};
-          // the event goes to the owners of both particles
-          events_fix->attach(i, rec);
-          events_fix->attach(j, rec);
-        } else {
-          const double s_rupture = liq[SLOT_RUPTURE];
-          const double s_cutoff = sqrt(cutsq[type[i]][type[j]]) - radsum;
-          if (gap >= s_rupture || gap >= s_cutoff) {
-            const double v_lo = liq[SLOT_SHARE_LO], v_hi = vbridge - v_lo;
-            // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
-            const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
-            const double rec[EVENT_SIZE] = {RUPTURE + 2.0 * clipped,
-                                            ubuf(tag[lo]).d,
-                                            ubuf(tag[hi]).d,
-                                            n_lo_hi[0],
-                                            n_lo_hi[1],
-                                            n_lo_hi[2],
-                                            v_lo,
-                                            v_hi,
-                                            (double) type[lo],
-                                            (double) type[hi]};
-            events_fix->attach(i, rec);
-            events_fix->attach(j, rec);
-          }
-        }
-      }
-    }
-    active_start[inum] = (int) active_jj.size();
-    // on one rank, a step without events has nothing to move or apply (most steps); with
-    // several, another rank may have found one for an atom of this rank
-    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty())
-      event_engine.process_events();
+    new_contacts.clear();
   }
-  // pass 2 visits what pass 1 kept (all candidates during setup, when pass 1 does not run)
-  const int *visit_start = history_update ? active_start.data() : candidate_start.data();
-  const int *visit = history_update ? active_jj.data() : candidates;
 
-  // pass 2: forces
   double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -793,8 +718,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     // held in registers: the stores to f and torque below would make the compiler reload them
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
-    for (int c = visit_start[ii]; c < visit_start[ii + 1]; c++) {
-      const int jj = visit[c];
+    for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
+      const int jj = candidates[c];
       int j = jlist[jj];
       const double factor_lj = special_lj[sbmask(j)];
       j &= NEIGHMASK;
@@ -805,7 +730,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       const double delx = xi - xj[0], dely = yi - xj[1];
       const double delz = zi - xj[2];
       const double radsum = radi + radius[j];
-      const bool apart = delx * delx + dely * dely + delz * delz >= radsum * radsum;
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const bool apart = rsq >= radsum * radsum;
       if (apart && !touch[jj]) continue;
       double *history = &allhistory[size_history * jj];
       const double *liq = history + granular_history;
@@ -815,6 +741,55 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         touch[jj] = 0;
         for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
         continue;
+      }
+      // events: touching and already touching in the last step neither forms nor ruptures
+      if (history_update && (apart || !touch[jj]) && params[itype][type[j]].wet) {
+        if (!apart && !bridged) {
+          // a new contact: its bridge forms in the events below (decided by the master copy)
+          new_contacts.push_back(ii);
+          new_contacts.push_back(jj);
+          if (is_master_copy(i, j)) {
+            const bool i_is_lo = tag[i] < tag[j];
+            const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
+            const double sign = (i_is_lo ? -1.0 : 1.0) / sqrt(rsq);
+            const double rec[EVENT_SIZE] = {FORMATION,        ubuf(tag[lo]).d, ubuf(tag[hi]).d,
+                                            sign * delx,      sign * dely,     sign * delz,
+                                            radius[lo],       radius[hi],      (double) type[lo],
+                                            (double) type[hi]};
+            // the event goes to the owners of both particles
+            events_fix->attach(i, rec);
+            events_fix->attach(j, rec);
+          }
+        } else if (apart) {
+          const double r = sqrt(rsq);
+          const double gap = r - radsum;
+          const double s_rupture = liq[SLOT_RUPTURE];
+          const double s_cutoff = sqrt(cutsq[itype][type[j]]) - radsum;
+          if (gap >= s_rupture || gap >= s_cutoff) {
+            if (is_master_copy(i, j)) {
+              const bool i_is_lo = tag[i] < tag[j];
+              const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
+              const double sign = (i_is_lo ? -1.0 : 1.0) / r;
+              const double v_lo = liq[SLOT_SHARE_LO], v_hi = vbridge - v_lo;
+              // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
+              const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
+              const double rec[EVENT_SIZE] = {RUPTURE + 2.0 * clipped,
+                                              ubuf(tag[lo]).d,
+                                              ubuf(tag[hi]).d,
+                                              sign * delx,
+                                              sign * dely,
+                                              sign * delz,
+                                              v_lo,
+                                              v_hi,
+                                              (double) type[lo],
+                                              (double) type[hi]};
+              events_fix->attach(i, rec);
+              events_fix->attach(j, rec);
+            }
+            // ruptured: no force in this step; the event clears the history of every copy
+            continue;
+          }
+        }
       }
       const int jtype = type[j];
       const int model_index = types_indices[itype][jtype];
@@ -943,6 +918,48 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         }
       }
 
+      MathExtra::scale3(factor_lj, fpair);
+      MathExtra::add3(f[i], fpair, f[i]);
+      if (newton_pair || j < nlocal) MathExtra::sub3(f[j], fpair, f[j]);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0],
+                     dx[1], dx[2]);
+    }
+  }
+
+  if (history_update) {
+    // on one rank, a step without events has nothing to move or apply (most steps); with
+    // several, another rank may have found one for an atom of this rank
+    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty())
+      event_engine.process_events();
+    // the new contacts that got a bridge just now: its force in this step (in contact: the
+    // capillary force at contact and the viscous force with the film at min_gap)
+    for (size_t m = 0; m < new_contacts.size(); m += 2) {
+      const int ii = new_contacts[m], jj = new_contacts[m + 1];
+      const int i = ilist[ii];
+      int j = firstneigh[i][jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      double *history = &firsthistory[i][size_history * jj];
+      double *liq = history + granular_history;
+      const double vbridge = liq[SLOT_LO] + liq[SLOT_HI];
+      if (!(vbridge > 0.0)) continue;
+      const BridgeParams &bp = params[type[i]][type[j]];
+      double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
+      double fpair[3];
+      for (int d = 0; d < 3; ++d) fpair[d] = -liq[SLOT_FORCE_CONTACT] * dx[d] * rinv;
+      if (bp.viscosity > 0.0)
+        add_viscous_force(bp, i, j, dx, rinv, 0.0, vbridge, liq + SLOT_VISC_NORMAL, fpair,
+                          torque[i], (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
+                          !bp.viscous_overlap, nullptr);
+      const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
+      for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = sign * dx[d];
+      if (is_master_copy(i, j)) {
+        nbridges += 1.0;
+        vbridges += vbridge;
+        if (liq[SLOT_OUTSIDE] > 0.0) noutside += 1.0;
+      }
       MathExtra::scale3(factor_lj, fpair);
       MathExtra::add3(f[i], fpair, f[i]);
       if (newton_pair || j < nlocal) MathExtra::sub3(f[j], fpair, f[j]);

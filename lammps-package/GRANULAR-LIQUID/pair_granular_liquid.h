@@ -153,7 +153,7 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // the particles' surface liquid (film or lattice): taken by new bridges, given back by
   // ruptured ones
   SurfaceLiquid surface_liquid;
-  // applies the bridge events that pass 1 of compute() finds; releases unreachable bridges
+  // applies the bridge events that the force pass of compute() finds; releases unreachable bridges
   BridgeEventEngine event_engine;
 
   double *attribution;    // per-atom scratch for attribute_liquid()
@@ -195,13 +195,13 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
 
   // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
   // those touching, or within the skin of contact, when it was built (no atom moves more
-  // than half the skin in between). Both passes visit only these; the rest of the longer
+  // than half the skin in between). The force pass visits only these; the rest of the longer
   // wet list (kept for the pairs that separate with a bridge) costs only at the rebuild.
   // Entries candidate_start[ii] .. candidate_start[ii + 1] - 1 of candidate_jj
   std::vector<int> candidate_start, candidate_jj;
-  // the candidates pass 1 did not dismiss (touching, or touching in the last step): the only
-  // ones pass 2 can act on, since events never mark a pair apart as touching
-  std::vector<int> active_start, active_jj;
+  // the contacts of this step that were not touching in the last one (ii, jj): where bridges
+  // form, whose force is added after the events
+  std::vector<int> new_contacts;
   void find_candidates();
   // the toroidal free surface of the bridges per ordered type pair, for their drying
   std::vector<std::unique_ptr<GranularLiquid::BridgeSurfaceTable>> surface_tables;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Wet restitution against the viscous Stokes number: builds LAMMPS with GRANULAR-LIQUID (first
-# time only), runs in.viscous_binder (112 beads hitting a wet wall, one rank, about a minute)
+# time only), runs in.viscous_binder (112 beads hitting a wet wall, one rank, a few seconds)
 # and draws e_wet/e_dry against St. Results go to examples/viscous-binder/out/.
 # Extra arguments are passed to LAMMPS, e.g.  -var s0 2e-6
 set -euo pipefail

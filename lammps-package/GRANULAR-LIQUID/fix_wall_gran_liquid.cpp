@@ -278,6 +278,22 @@ void FixWallGranLiquid::restart(char *buf)
 }
 
 /* ----------------------------------------------------------------------
+   per-atom history from a restart file: as LAMMPS FixWallGran::unpack_restart() (LAMMPS
+   4 Jul 2026), with the stored size checked against the file's version (version 2 had no
+   viscous slots: they are cleared)
+------------------------------------------------------------------------- */
+
+void FixWallGranLiquid::unpack_restart(int nlocal, int nth)
+{
+  double *extra = atom->extra[nlocal];
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[m]);
+  const int n_stored = static_cast<int>(extra[m]) - 1;
+  liquid.unpack_history(lmp, "wall/gran/liquid", extra + m + 1, n_stored, history_one[nlocal],
+                        dry_history);
+}
+
+/* ----------------------------------------------------------------------
    drying of the wall bridges of the particles of group bit groupbit_dry (fix
    liquid/evaporate bridges yes); volume removed on this rank
 ------------------------------------------------------------------------- */

@@ -30,6 +30,7 @@ class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void unpack_restart(int, int) override;
 
   double liquid_held() override;
   void attribute_liquid(double *, Attribution) override;

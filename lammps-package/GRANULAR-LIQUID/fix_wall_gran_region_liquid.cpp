@@ -229,6 +229,13 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
     });
   }
 
+  // every setup computes the viscous coefficients afresh, also of the bridges kept for the
+  // next step whose contact the region does not report now
+  if (!history_update && liquid.settings.viscosity > 0.0)
+    for (int i = 0; i < nlocal; i++)
+      for (int m = 0; m < ncontact[i]; m++)
+        history_many[i][m][dry_history + WallLiquidBridges::SLOT_VISC_NORMAL] = 0.0;
+
   model->calculate_svector = 0;
   if (peratom_flag) {
     model->calculate_svector = 1;
@@ -368,6 +375,35 @@ void FixWallGranRegionLiquid::restart(char *buf)
 {
   liquid.read_restart(lmp, buf, "wall/gran/region/liquid");
   FixWallGranRegion::restart(buf + liquid.restart_size());
+}
+
+/* ----------------------------------------------------------------------
+   per-atom contacts from a restart file: as LAMMPS FixWallGranRegion::unpack_restart()
+   (LAMMPS 4 Jul 2026), whose record holds 2 + count (1 + values per contact) values, with
+   the stored size checked against the file's version (version 2 had no viscous slots: they
+   are cleared)
+------------------------------------------------------------------------- */
+
+void FixWallGranRegionLiquid::unpack_restart(int nlocal, int nth)
+{
+  double *extra = atom->extra[nlocal];
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[m]);
+  const int n = static_cast<int>(extra[m++]);
+  const int count = static_cast<int>(ubuf(extra[m++]).i);
+  if (count < 0 || count > tmax || (count > 0 && (n - 2) % count != 0))
+    error->one(FLERR, Error::NOLASTLINE,
+               "Fix wall/gran/region/liquid: the restart file holds {} values for {} region "
+               "contacts of an atom ({} at most): not a record of this fix",
+               n, count, tmax);
+  const int n_stored = (count > 0) ? (n - 2) / count - 1 : size_history;
+  ncontact[nlocal] = count;
+  for (int iwall = 0; iwall < count; iwall++) {
+    walls[nlocal][iwall] = static_cast<int>(ubuf(extra[m++]).i);
+    liquid.unpack_history(lmp, "wall/gran/region/liquid", extra + m, n_stored,
+                          history_many[nlocal][iwall], dry_history);
+    m += n_stored;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -310,40 +310,83 @@ bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool 
       forces[d] -= fcap * model->dx[d] / r;
       liq[SLOT_NX + d] = -model->dx[d] / r;
     }
-    if (settings.viscosity > 0.0)
+    if (settings.viscosity > 0.0) {
+      // every setup computes the coefficients afresh (radius or settings may have changed)
+      if (!history_update) liq[SLOT_VISC_NORMAL] = 0.0;
       add_viscous_force(r - radius, volume, radius, liq + SLOT_NX, vi, model->vj, omegai, forces,
-                        torque_i, contact && !settings.viscous_overlap);
+                        torque_i, contact && !settings.viscous_overlap, liq);
+    }
   }
   return true;
 }
 
 /* ----------------------------------------------------------------------
+   the finite-bridge factor (1 - h/H)^2 of the normal lubrication force of a sphere-plane
+   bridge whose film is held at h = min_gap (1 for viscous_volume unbounded), and that force
+   from it: the arithmetic of liquid_viscous.cpp (finite_bridge_factor, normal_force) in the
+   same order, so that the force from the cached factor is bit-identical to
+   GranularLiquid::viscous_normal_force_wall (the LAMMPS tests compare them bitwise)
+------------------------------------------------------------------------- */
+
+static double held_film_factor(GL::ViscousBridgeVolume correction, double volume, double min_gap,
+                               double radius)
+{
+  if (correction != GL::ViscousBridgeVolume::FINITE) return 1.0;
+  if (!(volume > 0.0)) return 0.0;
+  const double c = volume / (GL::PI * radius);
+  const double H = std::sqrt(min_gap * min_gap + c);
+  const double one_minus = c / (H * (H + min_gap));
+  return one_minus * one_minus;
+}
+
+static inline double held_film_normal_force(double factor, double dhdt, double mu, double min_gap,
+                                            double radius)
+{
+  double f = 6.0 * GL::PI * mu * radius * radius * dhdt / min_gap;
+  f *= factor;
+  return f;
+}
+
+/* ----------------------------------------------------------------------
    viscous force of a wall bridge (liquid_viscous.h, sphere-plane forms): n = unit vector
-   from the particle to the wall, gap = surface gap, v_wall = velocity of the wall point
+   from the particle to the wall, gap = surface gap, v_wall = velocity of the wall point.
+   While gap <= min_gap the film is held at min_gap: the finite-bridge factor and c_t depend
+   only on the volume, the radius and the settings and are kept in the contact's history
+   (liq[SLOT_VISC_NORMAL] > 0 once computed), cleared when the bridge forms, when its volume
+   changes (evaporation) and in every setup
 ------------------------------------------------------------------------- */
 
 void WallLiquidBridges::add_viscous_force(double gap, double volume, double radius, const double *n,
                                           const double *vi, const double *v_wall,
                                           const double *omegai, double *forces, double *torque_i,
-                                          bool skip_normal) const
+                                          bool skip_normal, double *liq) const
 {
   const GranularLiquid::ViscousOptions options = settings.viscous_options();
+  const double mu = settings.viscosity, s0 = settings.min_gap;
   double w_n[3], vrel[3];
   MathExtra::cross3(omegai, n, w_n);
   for (int d = 0; d < 3; ++d) vrel[d] = vi[d] - v_wall[d] + radius * w_n[d];
   // dh/dt = (v_wall - v_i) . n
   const double dhdt =
       -((vi[0] - v_wall[0]) * n[0] + (vi[1] - v_wall[1]) * n[1] + (vi[2] - v_wall[2]) * n[2]);
+  const bool held = gap <= s0;
+  if (held && !(liq[SLOT_VISC_NORMAL] > 0.0)) {
+    // (viscosity > 0 and a bridge volume > 0 make the factor > 0)
+    liq[SLOT_VISC_NORMAL] = held_film_factor(options.volume_correction, volume, s0, radius);
+    liq[SLOT_VISC_TANGENTIAL] =
+        GranularLiquid::viscous_tangential_coefficient_wall(s0, mu, s0, radius);
+  }
   // viscous_overlap no: no normal lubrication while the bodies overlap
-  const double fn = skip_normal
-      ? 0.0
-      : GranularLiquid::viscous_normal_force_wall(options, gap, dhdt, volume, settings.viscosity,
-                                                  settings.min_gap, radius);
+  double fn = 0.0;
+  if (!skip_normal)
+    fn = held
+        ? held_film_normal_force(liq[SLOT_VISC_NORMAL], dhdt, mu, s0, radius)
+        : GranularLiquid::viscous_normal_force_wall(options, gap, dhdt, volume, mu, s0, radius);
   const double vn = MathExtra::dot3(vrel, n);
   double vt[3];
   for (int d = 0; d < 3; ++d) vt[d] = vrel[d] - vn * n[d];
-  const double ct = GranularLiquid::viscous_tangential_coefficient_wall(gap, settings.viscosity,
-                                                                        settings.min_gap, radius);
+  const double ct = held ? liq[SLOT_VISC_TANGENTIAL]
+                         : GranularLiquid::viscous_tangential_coefficient_wall(gap, mu, s0, radius);
   double ft[3], ti[3], tw[3];
   GranularLiquid::viscous_tangential_force_torque(ct, vt, n, radius, radius, ft, ti, tw);
   for (int d = 0; d < 3; ++d) {
@@ -373,6 +416,7 @@ double WallLiquidBridges::evaporate_bridge(double *liq, double radius, int type,
   if (!(loss > 0.0)) return 0.0;
   const double left = (loss < volume) ? volume - loss : 0.0;
   liq[SLOT_VOLUME] = left;
+  liq[SLOT_VISC_NORMAL] = 0.0;    // the normal coefficient follows the volume
   return volume - left;
 }
 
@@ -564,8 +608,28 @@ void WallLiquidBridges::process(LAMMPS *lmp, const std::function<double *(int, i
     const int i = owned(rep[0]);
     if (i < 0) continue;
     if (volume > 0.0) nformed += 1.0;
-    history(i, (int) rep[1])[SLOT_VOLUME] = volume;
+    double *liq = history(i, (int) rep[1]);
+    liq[SLOT_VOLUME] = volume;
+    liq[SLOT_VISC_NORMAL] = 0.0;    // a new bridge: new viscous coefficients
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void WallLiquidBridges::unpack_history(LAMMPS *lmp, const std::string &who, const double *stored,
+                                       int n_stored, double *history, int dry_history) const
+{
+  // version 2 had no viscous slots; they came last, so its record is a prefix of ours
+  const int nslots = (restart_version_read < RESTART_VERSION) ? NSLOTS_V2 : NSLOTS;
+  if (n_stored != dry_history + nslots)
+    lmp->error->one(FLERR, Error::NOLASTLINE,
+                    "Fix {}: the restart file (wall liquid state of version {}) holds {} history "
+                    "values per wall contact, but this fix with its dry model reads {}: define "
+                    "the fix as in the run that wrote the file",
+                    who, restart_version_read, n_stored, dry_history + nslots);
+  for (int k = 0; k < n_stored; k++) history[k] = stored[k];
+  // not stored: cleared, computed afresh at their first use (they are in every setup anyway)
+  for (int k = n_stored; k < dry_history + NSLOTS; k++) history[k] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -587,11 +651,12 @@ void WallLiquidBridges::read_restart(LAMMPS *lmp, const char *buf, const std::st
 {
   double values[NRESTART];
   memcpy(values, buf, sizeof(values));
-  if (values[0] != (double) RESTART_VERSION)
+  if (values[0] != (double) RESTART_VERSION && values[0] != (double) RESTART_VERSION_READABLE)
     lmp->error->all(FLERR, Error::NOLASTLINE,
                     "Fix {}: the restart file holds wall liquid state of version {}; this "
-                    "build reads only version {}: write the restart file with this build",
-                    who, values[0], (int) RESTART_VERSION);
+                    "build reads only versions {} and {}: write the restart file with this build",
+                    who, values[0], (int) RESTART_VERSION_READABLE, (int) RESTART_VERSION);
+  restart_version_read = (int) values[0];
   reservoir = values[1];
   // rank 0 continues the counts of all ranks
   const bool first_rank = lmp->comm->me == 0;

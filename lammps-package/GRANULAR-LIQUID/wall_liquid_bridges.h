@@ -38,8 +38,23 @@ class PairGranularLiquid;
 // from all ranks only for the shared reservoir of wall_liquid keep).
 class WallLiquidBridges {
  public:
-  // per-contact values appended to the wall history of the dry model
-  enum { SLOT_TOUCH, SLOT_VOLUME, SLOT_NX, SLOT_NY, SLOT_NZ, NSLOTS };
+  // per-contact values appended to the wall history of the dry model: touching or bridged in
+  // the last step, bridge volume, direction particle -> wall; with viscosity, the lubrication
+  // coefficients while the film is held at min_gap (normal: the finite-bridge factor, > 0 once
+  // computed; tangential: c_t), cleared when the bridge forms, when its volume changes and in
+  // every setup, so that they follow changed volumes and settings
+  enum {
+    SLOT_TOUCH,
+    SLOT_VOLUME,
+    SLOT_NX,
+    SLOT_NY,
+    SLOT_NZ,
+    SLOT_VISC_NORMAL,
+    SLOT_VISC_TANGENTIAL,
+    NSLOTS
+  };
+  // per-contact liquid slots in restart files of version 2 (before the viscous slots)
+  static constexpr int NSLOTS_V2 = SLOT_VISC_NORMAL;
   enum { WALL_LIQUID_NONE, WALL_LIQUID_KEEP };
   enum { OUT_NBRIDGES, OUT_VBRIDGES, OUT_RESERVOIR, OUT_FORMED, OUT_RUPTURED, NOUTPUT };
 
@@ -72,10 +87,16 @@ class WallLiquidBridges {
   // uses exactly the sub-models it covers and the pair style allows it; logged once
   void choose_fast_contact(LAMMPS *lmp, Granular_NS::GranularModel *model, const std::string &who);
   // the viscous force of the bridge (settings.viscosity > 0), added to forces and torque_i;
-  // skip_normal: without the normal part (in overlap with viscous_overlap no)
+  // skip_normal: without the normal part (in overlap with viscous_overlap no); liq: the
+  // contact's liquid slots, whose cache holds the coefficients while gap <= min_gap
   void add_viscous_force(double gap, double volume, double radius, const double *n,
                          const double *vi, const double *v_wall, const double *omegai,
-                         double *forces, double *torque_i, bool skip_normal) const;
+                         double *forces, double *torque_i, bool skip_normal, double *liq) const;
+  // per-atom restart data of a wall fix, as FixWallGran packs it: the n_stored values of one
+  // contact copied into its history (dry_history + NSLOTS values); a file of version 2 has no
+  // viscous slots (they are cleared), a size that does not fit the file's version is an error
+  void unpack_history(LAMMPS *lmp, const std::string &who, const double *stored, int n_stored,
+                      double *history, int dry_history) const;
   // drying of the bridge of one wall contact (liq: its liquid slots) of a particle of the
   // given radius and type by its free surface (liquid_evaporation.h, sphere and plane);
   // returns the volume removed. A bridge that dries up is gone; its contact stays
@@ -92,8 +113,10 @@ class WallLiquidBridges {
   void process(LAMMPS *lmp, const std::function<double *(int, int)> &history);
 
   // restart record: version, reservoir, nformed, nruptured (doubles); the counters are the
-  // sums over the ranks. write_restart is collective, rank 0 writes
-  static constexpr int RESTART_VERSION = 2;
+  // sums over the ranks. write_restart is collective, rank 0 writes. Version 3: the per-atom
+  // wall histories hold NSLOTS liquid slots per contact; version 2 (read too): NSLOTS_V2
+  static constexpr int RESTART_VERSION = 3;
+  static constexpr int RESTART_VERSION_READABLE = 2;
   static constexpr int NRESTART = 4;
   void write_restart(LAMMPS *lmp, FILE *fp) const;
   int restart_size() const { return NRESTART * sizeof(double); }
@@ -121,6 +144,7 @@ class WallLiquidBridges {
   std::vector<std::unique_ptr<GranularLiquid::BridgeSurfaceTable>> surface_tables;
   void configure_laws(LAMMPS *lmp, const std::string &who);
   std::vector<double> events_local, events_all, replies_local, replies_all;
+  int restart_version_read = RESTART_VERSION;    // of the restart file read, if any
   EventGather events;
 };
 

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 using LAMMPS_NS::AtomVecSphereLiquid;
@@ -417,4 +418,133 @@ TEST_F(WallLiquidTest, ViscousWallBridgeForceFollowsTheKernels)
     ++samples;
   }
   EXPECT_GE(samples, 5);
+}
+
+// The lubrication coefficients of a wall bridge are kept in its history while the gap is at
+// most min_gap: a bead held within min_gap of a flat or region wall and drawn off slowly (along
+// z, slipping along x) feels, after runs of 100 steps, exactly (bitwise) the kernels' normal
+// force, tangential force and torque, as they were computed in every step before the cache
+// (surface tension 0: no capillary force, the viscous force is the whole force). Drying the
+// bridge (fix liquid/evaporate bridges yes) changes its volume within a run: the normal force
+// follows the new volume
+TEST_F(WallLiquidTest, ViscousWallCoefficientsAreCachedBitwiseAndFollowTheVolume)
+{
+  constexpr double MU = 0.05, S0 = 1.0e-6, VX = 0.02, VZ = 1.0e-4, GAP = 0.1e-6;
+  const std::string law = fmt::format(
+      " liquid mikami surface_tension 0 contact_angle 40 viscosity {:.17g} min_gap {:.17g}", MU,
+      S0);
+  const GL::ViscousOptions lubrication;
+  for (const std::string &wall_args :
+       {"wall/gran/liquid granular " + DRY + " zplane 0.0 NULL" + law,
+        "wall/gran/region/liquid granular " + DRY + " region floor" + law}) {
+    BEGIN_HIDE_OUTPUT();
+    command("clear");
+    END_HIDE_OUTPUT();
+    make_bead(5.0e-6);
+    BEGIN_HIDE_OUTPUT();
+    command("region floor plane 0 0 0 0 0 1");
+    END_HIDE_OUTPUT();
+    add_wall(wall_args);
+    move_bead(-SPEED);
+    run(1000);
+    ASSERT_EQ(wall(NBRIDGES), 1.0) << wall_args;
+    BEGIN_HIDE_OUTPUT();
+    command("unfix move");
+    command(fmt::format("set atom 1 z {:.17g}", RADIUS + GAP));
+    command(fmt::format("fix move all move linear {:.17g} 0 {:.17g}", VX, VZ));
+    command("run 0 post no");
+    END_HIDE_OUTPUT();
+
+    auto check = [&](double vbridge, const std::string &when) {
+      const double gap = z() - RADIUS;
+      ASSERT_GT(gap, 0.0) << when;
+      ASSERT_LT(gap, S0) << when;
+      const double fn = GL::viscous_normal_force_wall(lubrication, gap, VZ, vbridge, MU, S0, RADIUS);
+      const double ct = GL::viscous_tangential_coefficient_wall(gap, MU, S0, RADIUS);
+      ASSERT_GT(fn, 0.0);
+      EXPECT_EQ(fz(), -fn) << when;
+      EXPECT_EQ(lmp->atom->f[0][0], -ct * VX) << when;
+      EXPECT_EQ(lmp->atom->torque[0][1], RADIUS * (ct * VX)) << when;
+    };
+    const double vbridge = wall(VBRIDGES);
+    for (int chunk = 0; chunk < 4; ++chunk) {
+      run(100);
+      check(vbridge, wall_args + ", run " + std::to_string(chunk));
+    }
+
+    // drying every 10 steps; each run ends 5 steps after a drying step, so that the force of
+    // its last step saw the volume the fix reports now
+    BEGIN_HIDE_OUTPUT();
+    command("fix dry all liquid/evaporate 10 0.01 bridges yes");
+    command("run 0 post no");
+    END_HIDE_OUTPUT();
+    double previous = vbridge;
+    for (int chunk = 0; chunk < 3; ++chunk) {
+      const int step = static_cast<int>(lmp->update->ntimestep % 10);
+      run(100 + (15 - step) % 10);
+      ASSERT_EQ(lmp->update->ntimestep % 10, 5);
+      const double volume = wall(VBRIDGES);
+      ASSERT_LT(volume, previous) << wall_args;
+      ASSERT_GT(volume, 0.5 * vbridge) << wall_args;
+      // the normal force of the first volume would differ
+      EXPECT_NE(GL::viscous_normal_force_wall(lubrication, S0, VZ, volume, MU, S0, RADIUS),
+                GL::viscous_normal_force_wall(lubrication, S0, VZ, previous, MU, S0, RADIUS));
+      check(volume, wall_args + ", drying run " + std::to_string(chunk));
+      previous = volume;
+    }
+  }
+}
+
+// Restart files carry the wall histories with their viscous slots (version 3 of the wall
+// liquid state; version 2 files, without them, are read with the slots cleared): a bridged
+// bead is restarted with its bridge and forces; a fix defined with another dry model than
+// the one that wrote the file stops with a clear error instead of misreading the values
+TEST_F(WallLiquidTest, WallHistoryRestartIsCheckedAgainstItsLayout)
+{
+  constexpr double MU = 0.05, S0 = 1.0e-6, VZ = 1.0e-4;
+  const std::string law = fmt::format(
+      " liquid mikami surface_tension 0 contact_angle 40 viscosity {:.17g} min_gap {:.17g}", MU,
+      S0);
+  const std::string restart = "granliq_wall_visc.restart";
+  make_bead(5.0e-6);
+  add_wall("wall/gran/liquid granular " + DRY + " zplane 0.0 NULL" + law);
+  move_bead(-SPEED);
+  run(1000);
+  ASSERT_EQ(wall(NBRIDGES), 1.0);
+  const double vbridge = wall(VBRIDGES);
+  BEGIN_HIDE_OUTPUT();
+  command("unfix move");
+  command(fmt::format("set atom 1 z {:.17g}", RADIUS + 0.1e-6));
+  command("write_restart " + restart);
+  command("clear");
+  command("read_restart " + restart);
+  command("pair_coeff 1 1 " + DRY +
+          " liquid mikami surface_tension 0.0728 contact_angle 20 wetting film");
+  command("timestep " + std::to_string(DT));
+  command("thermo 0");
+  END_HIDE_OUTPUT();
+  add_wall("wall/gran/liquid granular " + DRY + " zplane 0.0 NULL" + law);
+  EXPECT_EQ(wall(NBRIDGES), 1.0);
+  EXPECT_EQ(wall(VBRIDGES), vbridge);
+  EXPECT_EQ(wall(FORMED), 1.0);
+  move_bead(VZ);
+  run(10);
+  const GL::ViscousOptions lubrication;
+  EXPECT_EQ(fz(), -GL::viscous_normal_force_wall(lubrication, z() - RADIUS, VZ, vbridge, MU, S0,
+                                                 RADIUS));
+
+  // without tangential and rolling history the dry model keeps no values: 7 per contact
+  BEGIN_HIDE_OUTPUT();
+  command("clear");
+  command("read_restart " + restart);
+  command("pair_coeff 1 1 " + DRY +
+          " liquid mikami surface_tension 0.0728 contact_angle 20 wetting film");
+  END_HIDE_OUTPUT();
+  TEST_FAILURE(".*Fix wall/gran/liquid: the restart file \\(wall liquid state of version 3\\) "
+               "holds 1[0-9] history values per wall contact, but this fix with its dry model "
+               "reads 7.*",
+               command("fix wall all wall/gran/liquid granular hertz/material 5.4e8 0.6 0.25 "
+                       "damping coeff_restitution tangential linear_nohistory 0 0 zplane 0.0 "
+                       "NULL" + law););
+  std::remove(restart.c_str());
 }

@@ -280,10 +280,11 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
       model->history = history;
       const bool contact = model->check_contact();
 
-      if (contact) {
-        if (regiondynamic) region->velocity_contact(vwall, x[i], ic);
-        model->vj = vwall;
-      }
+      // the wall's velocity at the contact point: for the dry law in contact and for the
+      // viscous force of a bridge also apart (else the last one set would be used)
+      if (regiondynamic && (contact || liquid.settings.viscosity > 0.0))
+        region->velocity_contact(vwall, x[i], ic);
+      model->vj = vwall;
       const double meff = (fix_rigid && mass_rigid[i] > 0.0) ? mass_rigid[i] : rmass[i];
       double forces[3];
       if (!liquid.contact_forces(model, contact, history_update, dry_history, c.r, meff, v[i],

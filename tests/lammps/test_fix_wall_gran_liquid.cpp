@@ -548,3 +548,40 @@ TEST_F(WallLiquidTest, WallHistoryRestartIsCheckedAgainstItsLayout)
                        "NULL" + law););
   std::remove(restart.c_str());
 }
+
+// The viscous force of a bridge to a moving region wall uses the region's velocity at the
+// contact also while the bead is apart: the plane rises into a resting bead (the bridge forms)
+// and recedes at SPEED; apart, the force is the normal lubrication force of the kernels for
+// dh/dt = SPEED (surface tension 0: no capillary force)
+TEST_F(WallLiquidTest, ViscousBridgeToMovingRegionWallFollowsTheWallVelocity)
+{
+  constexpr double GAP0 = 5.0e-6, MU = 0.05, S0 = 1.0e-6;
+  constexpr int TURN = 1000;
+  make_bead(GAP0);
+  BEGIN_HIDE_OUTPUT();
+  command(fmt::format("variable dz equal {}*({}-abs(step-{}))*{}", SPEED, TURN, TURN, DT));
+  command("region floor plane 0 0 0 0 0 1 move NULL NULL v_dz");
+  END_HIDE_OUTPUT();
+  add_wall("wall/gran/region/liquid granular " + DRY +
+           fmt::format(" region floor liquid mikami surface_tension 0 contact_angle 40 "
+                       "viscosity {:.17g} min_gap {:.17g}",
+                       MU, S0));
+  run(TURN);
+  ASSERT_EQ(wall(NBRIDGES), 1.0);
+  const double vbridge = wall(VBRIDGES);
+  const GL::ViscousOptions lubrication;
+  int samples = 0;
+  for (int chunk = 0; chunk < 20; ++chunk) {
+    run(50);
+    ASSERT_EQ(wall(NBRIDGES), 1.0);
+    const double step = (double) lmp->update->ntimestep;
+    const double gap = z() - SPEED * (TURN - std::fabs(step - TURN)) * DT - RADIUS;
+    if (gap <= 1.0e-9) continue;
+    const double fn = GL::viscous_normal_force_wall(lubrication, gap, SPEED, vbridge, MU, S0,
+                                                    RADIUS);
+    ASSERT_GT(fn, 0.0);
+    EXPECT_NEAR(fz(), -fn, 1e-6 * fn) << "gap " << gap;
+    ++samples;
+  }
+  EXPECT_GE(samples, 5);
+}

@@ -278,13 +278,13 @@ void FixWallGranLiquid::restart(char *buf)
 }
 
 /* ----------------------------------------------------------------------
-   per-atom history from a restart file: as LAMMPS FixWallGran::unpack_restart() (LAMMPS
-   4 Jul 2026), with the stored size checked against the file's version (version 2 had no
-   viscous slots: they are cleared)
+   per-atom history from a restart file, with the stored size checked against the file's
+   version (version 2 had no viscous slots: they are cleared)
 ------------------------------------------------------------------------- */
 
 void FixWallGranLiquid::unpack_restart(int nlocal, int nth)
 {
+  // as LAMMPS FixWallGran::unpack_restart() (LAMMPS 4 Jul 2026)
   double *extra = atom->extra[nlocal];
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[m]);

@@ -379,14 +379,14 @@ void FixWallGranRegionLiquid::restart(char *buf)
 }
 
 /* ----------------------------------------------------------------------
-   per-atom contacts from a restart file: as LAMMPS FixWallGranRegion::unpack_restart()
-   (LAMMPS 4 Jul 2026), whose record holds 2 + count (1 + values per contact) values, with
-   the stored size checked against the file's version (version 2 had no viscous slots: they
-   are cleared)
+   per-atom contacts from a restart file, whose record holds 2 + count (1 + values per
+   contact) values, with the stored size checked against the file's version (version 2 had
+   no viscous slots: they are cleared)
 ------------------------------------------------------------------------- */
 
 void FixWallGranRegionLiquid::unpack_restart(int nlocal, int nth)
 {
+  // as LAMMPS FixWallGranRegion::unpack_restart() (LAMMPS 4 Jul 2026)
   double *extra = atom->extra[nlocal];
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[m]);

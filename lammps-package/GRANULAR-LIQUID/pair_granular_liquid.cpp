@@ -918,12 +918,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         }
       }
 
-      MathExtra::scale3(factor_lj, fpair);
-      MathExtra::add3(f[i], fpair, f[i]);
-      if (newton_pair || j < nlocal) MathExtra::sub3(f[j], fpair, f[j]);
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0],
-                     dx[1], dx[2]);
+      apply_pair_force(i, j, factor_lj, fpair, dx);
     }
   }
 
@@ -960,12 +955,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         vbridges += vbridge;
         if (liq[SLOT_OUTSIDE] > 0.0) noutside += 1.0;
       }
-      MathExtra::scale3(factor_lj, fpair);
-      MathExtra::add3(f[i], fpair, f[i]);
-      if (newton_pair || j < nlocal) MathExtra::sub3(f[j], fpair, f[j]);
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0],
-                     dx[1], dx[2]);
+      apply_pair_force(i, j, factor_lj, fpair, dx);
     }
   }
 

@@ -17,6 +17,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #define LMP_PAIR_GRANULAR_LIQUID_H
 
 #include "atom.h"
+#include "force.h"
 #include "granular_fast_contact.h"
 #include "granular_liquid_event_engine.h"
 #include "granular_liquid_settings.h"
@@ -24,6 +25,7 @@ PairStyle(granular/liquid,PairGranularLiquid);
 #include "liquid_bridge_provider.h"
 #include "liquid_evaporation.h"
 #include "liquid_holder.h"
+#include "math_extra.h"
 #include "pair_granular.h"
 
 #include <string>
@@ -187,6 +189,18 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
              double &vi, double &vj) const
   {
     law(itype, jtype).split(volume, ri, rj, ci, cj, vi, vj);
+  }
+  // the force fpair on i (-fpair on j, if newton or owned), scaled by factor_lj, and its virial
+  void apply_pair_force(int i, int j, double factor_lj, double *fpair, const double *dx)
+  {
+    double **f = atom->f;
+    const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+    MathExtra::scale3(factor_lj, fpair);
+    MathExtra::add3(f[i], fpair, f[i]);
+    if (newton_pair || j < nlocal) MathExtra::sub3(f[j], fpair, f[j]);
+    if (evflag)
+      ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0], dx[1],
+                   dx[2]);
   }
   void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
                          double gap, double volume, double *cache, double *fpair, double *torque_i,

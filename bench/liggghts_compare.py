@@ -28,8 +28,20 @@ for both codes), the mean bridge volume and the capillary force in contact of LI
 law for those pairs. With --callgrind also the instructions per particle-step (valgrind,
 1 rank, difference of two run lengths): independent of the machine's load.
 
-    python3 bench/liggghts_compare.py [--reps 3] [--steps 5000] [--ranks 1,2] [--callgrind]
-        [--out bench/results/liggghts] [--workdir /tmp/granliq_liggghts]
+    python3 bench/liggghts_compare.py [--case bed|drum] [--reps 3] [--steps 5000]
+        [--ranks 1,2] [--callgrind STEPS] [--out bench/results/liggghts]
+        [--workdir /tmp/granliq_liggghts]
+
+--case drum: the same comparison in the rotating drum of decks/in.drum (radius 20 mm, length
+20 mm, closed ends, Froude number 0.01) with its 2000 beads (the random fill of
+in.drum_settle, written once by decks/in.compare_drum_fill and read by both codes), each code
+settling its own drum (decks/in.compare_drum_settle, decks/liggghts/in.drum_settle: 70000
+damped + 2000 free steps of 2 us in the resting drum) and timing the rotating drum
+(decks/in.compare_drum, decks/liggghts/in.drum, dt = 2e-6 s). Our drum is a rotating
+region (fix wall/gran/region, ours dry_fast and wet: wall/gran/region/liquid ... liquid none),
+LIGGGHTS's a closed triangle mesh (drum_stl.py, 7560 triangles) turned by fix move/mesh;
+the wall has the particles' (glass) law in both. The report adds the settings table and the
+wall contacts of the final dumps (beads overlapping the ideal cylinder or its end caps).
 
 Not a test: nothing here asserts a timing. Results: docs/performance.md.
 """
@@ -56,6 +68,24 @@ THEIRS = ("dry", "wet")
 GAMMA = 0.0728
 THETA = {1: 0.0, 2: math.radians(60.0)}
 CONTENT = {1: 0.125, 2: 0.0}    # liquid volume / particle volume (5 wt.% water on glass)
+
+# the cases: decks (ours, LIGGGHTS) of the settle phase and of the timed run, time step
+CASES = {
+    "bed": {"settle": ("in.compare_settle", "liggghts/in.settle"),
+            "run": ("in.compare", "liggghts/in.bed"), "dt": "1e-6", "nsettle": 15000,
+            "periodic": True, "title": "settled bed of 2000 beads"},
+    "drum": {"settle": ("in.compare_drum_settle", "liggghts/in.drum_settle"),
+             "run": ("in.compare_drum", "liggghts/in.drum"), "dt": "2e-6", "nsettle": 70000,
+             "periodic": False, "title": "rotating drum of 2000 beads (R = 20 mm, L = 20 mm, "
+             "Froude number 0.01)"},
+}
+DRUM = {"radius": 0.020, "length": 0.020, "segments": 180, "rings": 20, "nfiller": 1000,
+        "nadditive": 1000, "wall_tol": 3.0e-6}
+# drum only: LIGGGHTS with the mesh at rest and the rotation as its surface velocity
+# (fix mesh/surface ... surface_ang_vel, no fix move/mesh): the same wall velocity for an
+# axisymmetric drum, without moving the mesh
+DRUM_VARIANTS = ("ours:dry,ours:dry_fast,ours:wet,ours:wet_generic,liggghts:dry,liggghts:wet,"
+                 "liggghts:dry_surfvel,liggghts:wet_surfvel")
 
 
 def ensure_liggghts():
@@ -100,11 +130,11 @@ class Launcher:
         libdir = os.path.dirname(os.path.abspath(lmp))
         self.env["LD_LIBRARY_PATH"] = libdir + ":" + self.env.get("LD_LIBRARY_PATH", "")
 
-    def run(self, code, deck, nprocs, name, variables, prefix=()):
+    def run(self, code, deck, nprocs, name, variables, prefix=(), screen="none"):
         log = os.path.join(self.workdir, name + ".log")
         cmd = [self.mpirun, "--oversubscribe", "--bind-to", "none", "-np", str(nprocs)] + \
             list(prefix) + [self.binary[code], "-in", os.path.join(DECKS, deck), "-log", log,
-                            "-screen", "none", "-var", "dir", DECKS]
+                            "-screen", screen, "-var", "dir", DECKS]
         if code == "ours":
             cmd.append("-nocite")
         for key, value in variables.items():
@@ -215,32 +245,38 @@ def liggghts_bridge(ti, ri, tj, rj):
     return volume, rupture, force
 
 
-def bridge_census(dump):
+def bridge_census(dump, periodic=True):
     """Pairs of a final dump that touch or lie within LIGGGHTS's rupture distance and hold
     liquid (an upper bound of LIGGGHTS's bridges: a bridge forms only at contact), their
-    mean volume and mean capillary force in contact by LIGGGHTS's law."""
+    mean volume and mean capillary force in contact by LIGGGHTS's law. periodic: the bed's
+    periodic x and y (the drum has none)."""
     box, atoms = read_dump(dump)
     lx, ly = box[0][1] - box[0][0], box[1][1] - box[1][0]
     cell = 0.003
     grid = {}
     for n, (t, r, x, y, z) in enumerate(atoms):
         grid.setdefault((int(x // cell), int(y // cell), int(z // cell)), []).append(n)
-    nx, ny = max(1, int(round(lx / cell))), max(1, int(round(ly / cell)))
+    if periodic:
+        nx, ny = max(1, int(round(lx / cell))), max(1, int(round(ly / cell)))
     touching = within = 0
     volumes, forces = [], []
     for (cx, cy, cz), members in grid.items():
         for dx in (-1, 0, 1):
             for dy in (-1, 0, 1):
                 for dz in (-1, 0, 1):
-                    other = grid.get(((cx + dx) % nx, (cy + dy) % ny, cz + dz), [])
+                    other = grid.get(((cx + dx) % nx, (cy + dy) % ny, cz + dz) if periodic
+                                     else (cx + dx, cy + dy, cz + dz), [])
                     for a in members:
                         for b in other:
                             if b <= a:
                                 continue
                             ta, ra, xa, ya, za = atoms[a]
                             tb, rb_, xb, yb, zb = atoms[b]
-                            ddx = (xa - xb + 0.5 * lx) % lx - 0.5 * lx
-                            ddy = (ya - yb + 0.5 * ly) % ly - 0.5 * ly
+                            if periodic:
+                                ddx = (xa - xb + 0.5 * lx) % lx - 0.5 * lx
+                                ddy = (ya - yb + 0.5 * ly) % ly - 0.5 * ly
+                            else:
+                                ddx, ddy = xa - xb, ya - yb
                             gap = math.sqrt(ddx * ddx + ddy * ddy + (za - zb) ** 2) - ra - rb_
                             volume, rupture, force = liggghts_bridge(ta, ra, tb, rb_)
                             if volume <= 0.0 or gap >= rupture:
@@ -255,21 +291,48 @@ def bridge_census(dump):
             mean(forces)}
 
 
-def callgrind_instructions(launcher, code, deck, variables, steps, workdir):
+def drum_wall_census(dump):
+    """Beads of a final drum dump that touch the ideal drum (the cylinder of radius R about
+    the y axis or one of its end caps at y = +-L/2) or come closer to it than DRUM["wall_tol"]
+    (3 um: LIGGGHTS's flat facets lie between R - 1 um and R + 2 um, so that its beads touching
+    the mesh may be 1 um short of the ideal cylinder): the same geometric count for both codes
+    (neither code's wall fix reports its contacts here), and the mean overlap with the ideal
+    surface (negative: a gap) of those beads."""
+    _, atoms = read_dump(dump)
+    radius, half, tol = DRUM["radius"], 0.5 * DRUM["length"], DRUM["wall_tol"]
+    mantle = caps = 0
+    overlaps = []
+    for t, r, x, y, z in atoms:
+        delta = math.hypot(x, z) + r - radius
+        if delta > -tol:
+            mantle += 1
+            overlaps.append(delta)
+        for delta in (y + r - half, -y + r - half):
+            if delta > -tol:
+                caps += 1
+                overlaps.append(delta)
+    return {"wall_contacts_mantle": mantle, "wall_contacts_caps": caps,
+            "wall_mean_overlap": sum(overlaps) / len(overlaps) if overlaps else 0.0}
+
+
+def callgrind_instructions(launcher, code, deck, variables, steps, workdir, natoms=2000,
+                           screen="none"):
     """Instructions per particle-step of the timed loop: the difference of two runs
     (steps and 2 x steps) under valgrind --tool=callgrind, so that setup cancels."""
     totals = []
     for n in (steps, 2 * steps):
         out = os.path.join(workdir, "cg_%s_%s_%d.out" % (code, variables.get("variant",
-                           "wet" if variables.get("wet") else "dry"), n))
+                           "wet" if variables.get("wet") else "dry") +
+                           ("_surfvel" if variables.get("surfvel") else ""), n))
         v = dict(variables, nsteps=n, out=out + ".dump")
         launcher.run(code, deck, 1, os.path.basename(out), v,
-                     prefix=("valgrind", "--tool=callgrind", "--callgrind-out-file=" + out))
+                     prefix=("valgrind", "--tool=callgrind", "--callgrind-out-file=" + out),
+                     screen=screen)
         text = subprocess.run(["callgrind_annotate", "--threshold=100", out],
                               capture_output=True, text=True).stdout
         totals.append(int(re.search(r"([\d,]+) \(100.0%\)\s+PROGRAM TOTALS",
                                     text).group(1).replace(",", "")))
-    return (totals[1] - totals[0]) / (steps * 2000.0)
+    return (totals[1] - totals[0]) / (steps * float(natoms))
 
 
 def settle_both(launcher, workdir, nsettle):
@@ -291,6 +354,39 @@ def settle_both(launcher, workdir, nsettle):
     return data
 
 
+def settle_drum(launcher, workdir, nsettle):
+    """The drum's fill (once, by our in.compare_drum_fill: in.drum_settle's random fill at
+    step 0), the drum mesh for LIGGGHTS, and each code's settled drum (cached)."""
+    import drum_stl
+    stl = os.path.join(workdir, "drum.stl")
+    mesh = drum_stl.write_stl(stl, DRUM["radius"], DRUM["length"], DRUM["segments"],
+                              DRUM["rings"])
+    initial = os.path.join(workdir, "initial_drum_%d_%d.data" % (DRUM["nfiller"],
+                                                                 DRUM["nadditive"]))
+    if not os.path.exists(initial):
+        dump = initial + ".dump"
+        launcher.run("ours", "in.compare_drum_fill", 1, "fill_drum",
+                     {"nfiller": DRUM["nfiller"], "nadditive": DRUM["nadditive"], "out": dump})
+        box, _ = read_dump(dump)
+        rb.dump_to_data(dump, initial + ".tmp", box)
+        os.replace(initial + ".tmp", initial)
+    data = {}
+    for code, deck in zip(("ours", "liggghts"), CASES["drum"]["settle"]):
+        path = os.path.join(workdir, "settled_drum_%s_%d.data" % (code, nsettle))
+        if not os.path.exists(path):
+            dump = path + ".dump"
+            print(" settling the drum in %s (%d + 2000 steps, once)" % (code, nsettle),
+                  flush=True)
+            launcher.run(code, deck, 2, "settle_drum_" + code,
+                         {"data": initial, "nsettle": nsettle, "out": dump, "stl": stl},
+                         screen=os.devnull if code == "liggghts" else "none")
+            box, _ = read_dump(dump)
+            rb.dump_to_data(dump, path + ".tmp", box)
+            os.replace(path + ".tmp", path)
+        data[code] = path
+    return data, stl, mesh
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -299,10 +395,14 @@ def main(argv=None):
     parser.add_argument("--reps", type=int, default=3)
     parser.add_argument("--steps", type=int, default=5000, help="timed steps (dt = 1e-6 s)")
     parser.add_argument("--warm", type=int, default=200, help="untimed steps before")
-    parser.add_argument("--nsettle", type=int, default=15000)
+    parser.add_argument("--case", choices=sorted(CASES), default="bed")
+    parser.add_argument("--nsettle", type=int, default=None,
+                        help="damped settle steps (default: bed 15000, drum 70000)")
     parser.add_argument("--ranks", default="1,2")
-    parser.add_argument("--variants", default="ours:dry,ours:dry_fast,ours:wet,"
-                        "ours:wet_generic,liggghts:dry,liggghts:wet")
+    parser.add_argument("--variants", default=None,
+                        help="code:variant,... (default: bed ours:dry,ours:dry_fast,ours:wet,"
+                        "ours:wet_generic,liggghts:dry,liggghts:wet; drum also "
+                        "liggghts:dry_surfvel,liggghts:wet_surfvel)")
     parser.add_argument("--callgrind", type=int, default=0, metavar="STEPS",
                         help="also count instructions (1 rank, STEPS and 2 x STEPS steps)")
     parser.add_argument("--workdir", default=os.path.join(os.environ.get("TMPDIR", "/tmp"),
@@ -318,7 +418,19 @@ def main(argv=None):
     t_start = time.time()
     load_start = os.getloadavg()
     head_start = rb.git_head()    # the sources of the snapshot binary, not of a later commit
-    data = settle_both(launcher, args.workdir, args.nsettle)
+    case = CASES[args.case]
+    if args.nsettle is None:
+        args.nsettle = case["nsettle"]
+    if args.variants is None:
+        args.variants = DRUM_VARIANTS if args.case == "drum" else \
+            "ours:dry,ours:dry_fast,ours:wet,ours:wet_generic,liggghts:dry,liggghts:wet"
+    mesh = None
+    if args.case == "bed":
+        data = settle_both(launcher, args.workdir, args.nsettle)
+    else:
+        data, stl, mesh = settle_drum(launcher, args.workdir, args.nsettle)
+    # LIGGGHTS 3.8 crashes in fix mesh/surface with -screen none (it prints to the screen)
+    screen = {"ours": "none", "liggghts": "none" if args.case == "bed" else os.devnull}
 
     configs = []
     for spec in args.variants.split(","):
@@ -328,10 +440,14 @@ def main(argv=None):
 
     def deck_and_vars(code, variant, nsteps, out):
         if code == "ours":
-            return "in.compare", {"data": data["ours"], "variant": variant,
-                                  "nwarm": args.warm, "nsteps": nsteps, "out": out}
-        return "liggghts/in.bed", {"data": data["liggghts"], "wet": int(variant == "wet"),
-                                   "nwarm": args.warm, "nsteps": nsteps, "out": out}
+            return case["run"][0], {"data": data["ours"], "variant": variant,
+                                    "nwarm": args.warm, "nsteps": nsteps, "out": out}
+        variables = {"data": data["liggghts"], "wet": int(variant == "wet"),
+                     "nwarm": args.warm, "nsteps": nsteps, "out": out}
+        if args.case == "drum":
+            variables.update(stl=stl, wet=int(variant.startswith("wet")),
+                             surfvel=int(variant.endswith("_surfvel")))
+        return case["run"][1], variables
 
     runs = {c: [] for c in configs}
     for rep in range(args.reps):
@@ -340,15 +456,22 @@ def main(argv=None):
             name = "%s_%s_p%d_r%d" % (code, variant, nprocs, rep)
             dump = os.path.join(args.workdir, name + ".dump")
             deck, variables = deck_and_vars(code, variant, args.steps, dump)
-            log, cpu = launcher.run(code, deck, nprocs, name, variables)
+            if args.case != "bed":
+                name = args.case + "_" + name
+                dump = os.path.join(args.workdir, name + ".dump")
+                deck, variables = deck_and_vars(code, variant, args.steps, dump)
+            log, cpu = launcher.run(code, deck, nprocs, name, variables, screen=screen[code])
             # the same run without timed steps: its CPU time is the setup's
             deck0, variables0 = deck_and_vars(code, variant, 0, dump + ".0")
-            _, cpu0 = launcher.run(code, deck0, nprocs, name + "_setup", variables0)
+            _, cpu0 = launcher.run(code, deck0, nprocs, name + "_setup", variables0,
+                                   screen=screen[code])
             result = parse_any_log(log)
             result["cpu_timed"] = cpu - cpu0
             result["load"] = os.getloadavg()[0]
             if variant.startswith("wet"):
-                result.update(bridge_census(dump))
+                result.update(bridge_census(dump, case["periodic"]))
+            if args.case == "drum":
+                result.update(drum_wall_census(dump))
             runs[config].append(result)
             ps = result["loop_time"] / (result["steps"] * result["atoms"]) * 1e6
             cps = result["cpu_timed"] / (result["steps"] * result["atoms"]) * 1e6
@@ -362,13 +485,23 @@ def main(argv=None):
             if nprocs != 1:
                 continue
             deck, variables = deck_and_vars(code, variant, 0, "")
-            instructions["%s:%s" % (code, variant)] = callgrind_instructions(
-                launcher, code, deck, variables, args.callgrind, args.workdir)
+            if args.case == "bed":
+                instructions["%s:%s" % (code, variant)] = callgrind_instructions(
+                    launcher, code, deck, variables, args.callgrind, args.workdir)
+            else:
+                cgdir = os.path.join(args.workdir, args.case)
+                os.makedirs(cgdir, exist_ok=True)
+                instructions["%s:%s" % (code, variant)] = callgrind_instructions(
+                    launcher, code, deck, variables, args.callgrind, cgdir,
+                    natoms=DRUM["nfiller"] + DRUM["nadditive"], screen=screen[code])
             print(" %s %s: %.0f instructions per particle-step" % (
                 code, variant, instructions["%s:%s" % (code, variant)]), flush=True)
 
     results = build_results(args, configs, runs, instructions, liggghts, stamps,
                             time.time() - t_start, load_start, head_start)
+    if args.case != "bed":
+        results["meta"].update({"case": args.case, "dt": float(case["dt"]),
+                                "nsettle": args.nsettle, "mesh": mesh})
     text = markdown(results)
     print(text)
     if args.out:
@@ -394,7 +527,8 @@ def build_results(args, configs, runs, instructions, liggghts, stamps, elapsed, 
                rb.summarize(cpu), "raw": rs}
         for key in ("contacts", "bridges", "bridge_volume", "wet_pairs_touching",
                     "wet_pairs_within_rupture", "mean_volume_liggghts_law",
-                    "mean_force_contact_liggghts_law"):
+                    "mean_force_contact_liggghts_law", "wall_contacts_mantle",
+                    "wall_contacts_caps", "wall_mean_overlap"):
             values = [r[key] for r in rs if key in r]
             if values:
                 row[key] = statistics.median(values)
@@ -418,11 +552,12 @@ def build_results(args, configs, runs, instructions, liggghts, stamps, elapsed, 
 def markdown(results):
     meta = results["meta"]
     rows = results["table"]
-    out = ["# Side-by-side with LIGGGHTS: settled bed of 2000 beads", "",
-           "%s; this package at %s; %d interleaved repetitions of %d timed steps (dt = 1e-6 s, "
+    case = CASES[meta.get("case", "bed")]
+    out = ["# Side-by-side with LIGGGHTS: %s" % case["title"], "",
+           "%s; this package at %s; %d interleaved repetitions of %d timed steps (dt = %s s, "
            "%d untimed before), newton off; %s; load average %.1f at the start, %.1f at the "
            "end; %.0f s." % (meta["liggghts"], meta["git_head"], meta["reps"], meta["steps"],
-                             meta["warm"], meta["cpu"], meta["load_start"][0],
+                             case["dt"], meta["warm"], meta["cpu"], meta["load_start"][0],
                              meta["load_end"][0], meta["elapsed_s"]), "",
            "| code | variant | ranks | us / particle-step, wall [min - max] | "
            "us / particle-step, CPU [min - max] | instructions / particle-step | Pair s | "
@@ -499,7 +634,92 @@ def markdown(results):
             instr[("ours", "wet")] / instr[("liggghts", "dry")],
             "%.2f" % (instr[("ours", "wet")] / instr[("liggghts", "wet")])
             if ("liggghts", "wet") in instr else "-")]
+    if meta.get("case") == "drum":
+        out += drum_markdown(meta, rows)
     return "\n".join(out) + "\n"
+
+
+DRUM_SETTINGS = [
+    ("beads", "the random fill of in.drum_settle (`in.compare_drum_fill`: 1000 x r = 0.92 mm "
+     "filler + 1000 x r = 0.46 mm additive, glass 2500 kg/m^3)", "the same data file"),
+    ("drum", "`region cylinder y 0 0 0.020 -0.010 0.010 side in` (exact cylinder, flat ends), "
+     "`rotate v_theta` about the y axis, theta = omega t", "closed STL mesh `drum_stl.py` "
+     "(%(segments)d x %(rings)d mantle facets x 2 + 2 x %(segments)d cap triangles = "
+     "%(triangles)d, vertices at r = %(vertex_radius).7g m), `fix move/mesh ... rotate origin "
+     "0 0 0 axis 0 1 0 period 2 pi / omega`"),
+    ("rotation", "omega = sqrt(0.01 g / R) = 0.7004 rad/s (Froude number 0.01) from step 0 of "
+     "the timed deck", "the same (period 8.971 s)"),
+    ("wall law", "the particles' dry law (glass on glass), dry: ours *dry* `fix "
+     "wall/gran/region`, *dry_fast* and *wet* `fix wall/gran/region/liquid ... liquid none`",
+     "`fix wall/gran model hertz tangential history mesh`, mesh of material type 1 (glass), "
+     "no cohesion"),
+    ("settling", "own: %(nsettle)d steps of 2 us with `fix viscous 2e-5` in the resting drum, "
+     "then 2000 free steps, dry law", "own: the same steps, fix and law"),
+    ("dry law", "`hertz/material 5.4e8 0.6 0.25 damping coeff_restitution tangential mindlin "
+     "NULL 0.9258 0.5`, no rolling", "`model hertz tangential history`, E = 5.4e8 Pa, "
+     "nu = 0.25, e = 0.6, mu = 0.5, no rolling"),
+    ("liquid", "film model, 5 wt.% water on the filler (`set_liquid`), none on the additive",
+     "`surfaceLiquidContent` 0.125 on the filler, 0 on the additive"),
+    ("bridge law", "Mikami, gamma = 0.0728 N/m, contact angle 0 / 60 deg, Lian rupture, r^3 "
+     "split", "`cohesion easo/capillary/viscous`, viscosity 0, the same gamma and angles"),
+    ("run", "dt = 2e-6 s, newton off, %(warm)d untimed + %(steps)d timed steps, "
+     "`nve/sphere`, gravity", "the same"),
+]
+
+
+def drum_markdown(meta, rows):
+    """The drum's settings table and the wall census of both codes' final dumps."""
+    values = dict(meta.get("mesh") or {}, nsettle=meta["nsettle"], warm=meta["warm"],
+                  steps=meta["steps"])
+    out = ["", "Settings (decks: `in.compare_drum`, `liggghts/in.drum`, `liggghts/in.materials`):",
+           "", "| | this package | LIGGGHTS 3.8 |", "|---|---|---|"]
+    for key, ours, theirs in DRUM_SETTINGS:
+        cells = [text % values if "%(" in text else text for text in (ours, theirs)]
+        out.append("| %s | %s | %s |" % (key, cells[0], cells[1]))
+    def med(code, variant, nprocs, key):
+        for r in rows:
+            if (r["code"], r["variant"], r["nprocs"]) == (code, variant, nprocs):
+                if key == "instructions_per_particle_step":
+                    return r.get(key)
+                return r[key]["median"]
+        return None
+
+    out += ["", "LIGGGHTS with the mesh at rest carrying the rotation as its surface velocity "
+            "(`surface_ang_vel`, no `fix move/mesh`), ratios of the medians, wall (CPU) "
+            "[instructions]:", "", "| ratio | 1 rank | 2 ranks |", "|---|---|---|"]
+    for label, a, b in (("ours wet / LIGGGHTS dry_surfvel", ("ours", "wet"),
+                         ("liggghts", "dry_surfvel")),
+                        ("ours wet / LIGGGHTS wet_surfvel", ("ours", "wet"),
+                         ("liggghts", "wet_surfvel")),
+                        ("ours dry_fast / LIGGGHTS dry_surfvel", ("ours", "dry_fast"),
+                         ("liggghts", "dry_surfvel")),
+                        ("LIGGGHTS dry / LIGGGHTS dry_surfvel (cost of move/mesh)",
+                         ("liggghts", "dry"), ("liggghts", "dry_surfvel"))):
+        cells = []
+        for nprocs in (1, 2):
+            wa, wb = med(*a, nprocs, "us_per_particle_step"), med(*b, nprocs,
+                                                                  "us_per_particle_step")
+            ca, cb = med(*a, nprocs, "cpu_us_per_particle_step"), \
+                med(*b, nprocs, "cpu_us_per_particle_step")
+            ia, ib = med(*a, nprocs, "instructions_per_particle_step"), \
+                med(*b, nprocs, "instructions_per_particle_step")
+            cell = "%.2f (%.2f)" % (wa / wb, ca / cb) if wa and wb else "-"
+            if ia and ib:
+                cell += " [%.2f]" % (ia / ib)
+            cells.append(cell)
+        out.append("| %s | %s | %s |" % (label, cells[0], cells[1]))
+    out += ["", "Wall contacts of the final dumps (beads touching the ideal cylinder or its "
+            "end caps or closer to them than %.0f um, which covers the facets' deviation from "
+            "the cylinder; the same geometric count for both codes):" % (DRUM["wall_tol"] * 1e6),
+            "",
+            "| code | variant | ranks | mantle | end caps | mean overlap [m] |",
+            "|---|---|---:|---:|---:|---:|"]
+    for r in rows:
+        if "wall_contacts_mantle" in r:
+            out.append("| %s | %s | %d | %.0f | %.0f | %.3g |" % (
+                r["code"], r["variant"], r["nprocs"], r["wall_contacts_mantle"],
+                r["wall_contacts_caps"], r["wall_mean_overlap"]))
+    return out
 
 
 if __name__ == "__main__":

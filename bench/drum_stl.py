@@ -7,7 +7,10 @@ cylinder about the y axis through the origin, radius R = 20 mm, length L = 20 mm
 end caps (a finite LAMMPS cylinder region has flat ends, and fix wall/gran/region touches
 them). The mantle is a polygon of `segments` sides cut into `rings` axial bands, each
 rectangle split into two triangles; each cap is a fan of `segments` triangles about the axis,
-sharing the mantle's end vertices (closed, watertight surface).
+sharing the mantle's end vertices (closed, watertight surface). The bands do not change the
+geometry (the same flat rectangles, cut into more triangles); LIGGGHTS's mesh wall costs
+more the more triangles it has (bench/results/liggghts_drum_rings20.md: 20 bands, 7560
+triangles, make its dry drum step 3 x dearer than 1 band, 720 triangles, the default).
 
 A polygon lies inside the circle between its vertices: the vertices sit at R_v = h / cos(a),
 a = pi / segments, with the apothem h = R / (1 + a^2 / 6), so that the mean distance of the
@@ -15,7 +18,7 @@ flat facets from the axis (averaged along a facet) is R; with 180 segments the f
 between R - 1.0 um and R + 2.0 um, against overlaps of about 1 um and radii of 460-920 um.
 
     python3 bench/drum_stl.py OUT.stl [--radius 0.020] [--length 0.020] [--segments 180]
-        [--rings 20]
+        [--rings 1]
 
 No third-party code; units are those of the numbers (SI here).
 """
@@ -63,7 +66,7 @@ def normal(t):
     return tuple(c / s for c in n)
 
 
-def write_stl(path, radius=0.020, length=0.020, segments=180, rings=20, name="drum"):
+def write_stl(path, radius=0.020, length=0.020, segments=180, rings=1, name="drum"):
     tris, rv, apothem = drum_triangles(radius, length, segments, rings)
     out = ["solid %s" % name]
     for t in tris:
@@ -87,7 +90,7 @@ def main(argv=None):
     parser.add_argument("--radius", type=float, default=0.020)
     parser.add_argument("--length", type=float, default=0.020)
     parser.add_argument("--segments", type=int, default=180)
-    parser.add_argument("--rings", type=int, default=20)
+    parser.add_argument("--rings", type=int, default=1)
     args = parser.parse_args(argv)
     info = write_stl(args.out, args.radius, args.length, args.segments, args.rings)
     print("wrote %s: %d triangles, vertices at r = %.9g, apothem %.9g" % (

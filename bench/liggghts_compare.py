@@ -39,8 +39,10 @@ settling its own drum (decks/in.compare_drum_settle, decks/liggghts/in.drum_sett
 damped + 2000 free steps of 2 us in the resting drum) and timing the rotating drum
 (decks/in.compare_drum, decks/liggghts/in.drum, dt = 2e-6 s). Our drum is a rotating
 region (fix wall/gran/region, ours dry_fast and wet: wall/gran/region/liquid ... liquid none),
-LIGGGHTS's a closed triangle mesh (drum_stl.py, 7560 triangles) turned by fix move/mesh;
-the wall has the particles' (glass) law in both. The report adds the settings table and the
+LIGGGHTS's a closed triangle mesh (drum_stl.py, 720 triangles; --mesh-rings N cuts the
+mantle into N axial bands: the same planes, more triangles) turned by fix move/mesh
+(variants dry, wet) or at rest with the rotation as its surface velocity (dry_surfvel,
+wet_surfvel); the wall has the particles' (glass) law in both. The report adds the settings table and the
 wall contacts of the final dumps (beads overlapping the ideal cylinder or its end caps).
 
 Not a test: nothing here asserts a timing. Results: docs/performance.md.
@@ -79,7 +81,10 @@ CASES = {
              "periodic": False, "title": "rotating drum of 2000 beads (R = 20 mm, L = 20 mm, "
              "Froude number 0.01)"},
 }
-DRUM = {"radius": 0.020, "length": 0.020, "segments": 180, "rings": 20, "nfiller": 1000,
+# rings = 1: the mantle's 180 rectangles as 2 triangles each (720 triangles with the caps);
+# more bands give the same planes with more triangles, which LIGGGHTS's mesh pays for
+# (--mesh-rings 20: 7560 triangles, about 3 x the instructions of its dry step)
+DRUM = {"radius": 0.020, "length": 0.020, "segments": 180, "rings": 1, "nfiller": 1000,
         "nadditive": 1000, "wall_tol": 3.0e-6}
 # drum only: LIGGGHTS with the mesh at rest and the rotation as its surface velocity
 # (fix mesh/surface ... surface_ang_vel, no fix move/mesh): the same wall velocity for an
@@ -358,7 +363,7 @@ def settle_drum(launcher, workdir, nsettle):
     """The drum's fill (once, by our in.compare_drum_fill: in.drum_settle's random fill at
     step 0), the drum mesh for LIGGGHTS, and each code's settled drum (cached)."""
     import drum_stl
-    stl = os.path.join(workdir, "drum.stl")
+    stl = os.path.join(workdir, "drum_rings%d.stl" % DRUM["rings"])
     mesh = drum_stl.write_stl(stl, DRUM["radius"], DRUM["length"], DRUM["segments"],
                               DRUM["rings"])
     initial = os.path.join(workdir, "initial_drum_%d_%d.data" % (DRUM["nfiller"],
@@ -372,7 +377,8 @@ def settle_drum(launcher, workdir, nsettle):
         os.replace(initial + ".tmp", initial)
     data = {}
     for code, deck in zip(("ours", "liggghts"), CASES["drum"]["settle"]):
-        path = os.path.join(workdir, "settled_drum_%s_%d.data" % (code, nsettle))
+        path = os.path.join(workdir, "settled_drum_%s_%d%s.data" % (
+            code, nsettle, "_rings%d" % DRUM["rings"] if code == "liggghts" else ""))
         if not os.path.exists(path):
             dump = path + ".dump"
             print(" settling the drum in %s (%d + 2000 steps, once)" % (code, nsettle),
@@ -396,6 +402,9 @@ def main(argv=None):
     parser.add_argument("--steps", type=int, default=5000, help="timed steps (dt = 1e-6 s)")
     parser.add_argument("--warm", type=int, default=200, help="untimed steps before")
     parser.add_argument("--case", choices=sorted(CASES), default="bed")
+    parser.add_argument("--mesh-rings", type=int, default=DRUM["rings"],
+                        help="drum: axial bands of the mesh's mantle (the same planes for any "
+                        "number: a pure cost test of LIGGGHTS's mesh)")
     parser.add_argument("--nsettle", type=int, default=None,
                         help="damped settle steps (default: bed 15000, drum 70000)")
     parser.add_argument("--ranks", default="1,2")
@@ -425,6 +434,7 @@ def main(argv=None):
         args.variants = DRUM_VARIANTS if args.case == "drum" else \
             "ours:dry,ours:dry_fast,ours:wet,ours:wet_generic,liggghts:dry,liggghts:wet"
     mesh = None
+    DRUM["rings"] = args.mesh_rings
     if args.case == "bed":
         data = settle_both(launcher, args.workdir, args.nsettle)
     else:

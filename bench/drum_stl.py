@@ -15,7 +15,7 @@ triangles, make its dry drum step 3 x dearer than 1 band, 720 triangles, the def
 A polygon lies inside the circle between its vertices: the vertices sit at R_v = h / cos(a),
 a = pi / segments, with the apothem h = R / (1 + a^2 / 6), so that the mean distance of the
 flat facets from the axis (averaged along a facet) is R; with 180 segments the facets lie
-between R - 1.0 um and R + 2.0 um, against overlaps of about 1 um and radii of 460-920 um.
+between R - 1.0 um and R + 2.0 um of the cylinder (0.01 % of R; bead radii 460-920 um).
 
     python3 bench/drum_stl.py OUT.stl [--radius 0.020] [--length 0.020] [--segments 180]
         [--rings 1]

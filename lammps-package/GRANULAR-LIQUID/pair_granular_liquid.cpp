@@ -899,11 +899,13 @@ void PairGranularLiquid::compute(int eflag, int vflag)
             ? liq[SLOT_FORCE_CONTACT]
             : capillary_force(itype, jtype, gap, vbridge, radius[i], radius[j], outside);
         // attractive, along the line of centres: on i towards j
-        for (int d = 0; d < 3; ++d) fpair[d] -= fcap * dx[d] * rinv;
+        // the unit vector from j to i, shared by the capillary and the viscous force
+        const double unit[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+        for (int d = 0; d < 3; ++d) fpair[d] -= fcap * unit[d];
         if (bp.viscosity > 0.0) {
           double *cache = history + granular_history + SLOT_VISC_NORMAL;
           if (!history_update) cache[0] = 0.0;
-          add_viscous_force(bp, i, j, dx, rinv, gap, vbridge, cache, fpair, torque[i],
+          add_viscous_force(bp, i, j, radi, radius[j], unit, gap, vbridge, cache, fpair, torque[i],
                             (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
                             contact && !bp.viscous_overlap, fast_done);
         }
@@ -942,11 +944,13 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       const BridgeParams &bp = params[type[i]][type[j]];
       double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
+      const double unit[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
       double fpair[3];
-      for (int d = 0; d < 3; ++d) fpair[d] = -liq[SLOT_FORCE_CONTACT] * dx[d] * rinv;
+      for (int d = 0; d < 3; ++d) fpair[d] = -liq[SLOT_FORCE_CONTACT] * unit[d];
       if (bp.viscosity > 0.0)
-        add_viscous_force(bp, i, j, dx, rinv, 0.0, vbridge, liq + SLOT_VISC_NORMAL, fpair,
-                          torque[i], (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
+        add_viscous_force(bp, i, j, radius[i], radius[j], unit, 0.0, vbridge,
+                          liq + SLOT_VISC_NORMAL, fpair, torque[i],
+                          (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
                           !bp.viscous_overlap, nullptr);
       const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
       for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = sign * dx[d];
@@ -1005,12 +1009,11 @@ void PairGranularLiquid::choose_fast_contact()
 ------------------------------------------------------------------------- */
 
 inline void PairGranularLiquid::add_viscous_force(
-    const BridgeParams &bp, int i, int j, const double *dx, double rinv, double gap, double volume,
-    double *cache, double *fpair, double *torque_i, double *torque_j, double factor_lj,
-    bool skip_normal, const GranularLiquid::FastContactResult *fast) const
+    const BridgeParams &bp, int i, int j, double ri, double rj, const double *unit, double gap,
+    double volume, double *cache, double *fpair, double *torque_i, double *torque_j,
+    double factor_lj, bool skip_normal, const GranularLiquid::FastContactResult *fast) const
 {
-  const double ri = atom->radius[i], rj = atom->radius[j];
-  const double n[3] = {-dx[0] * rinv, -dx[1] * rinv, -dx[2] * rinv};    // from i to j
+  const double n[3] = {-unit[0], -unit[1], -unit[2]};    // from i to j
   // coefficients: F_n = c_n dh/dt along n, F_t = -c_t v_t
   double cn, ct;
   if (gap <= bp.min_gap) {

@@ -202,10 +202,12 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
       ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0], dx[1],
                    dx[2]);
   }
-  void add_viscous_force(const BridgeParams &, int i, int j, const double *dx, double rinv,
-                         double gap, double volume, double *cache, double *fpair, double *torque_i,
-                         double *torque_j, double factor_lj, bool skip_normal,
-                         const GranularLiquid::FastContactResult *fast) const;
+  // the viscous force of a bridge (unit: from j to i; ri, rj: radii), added to fpair and the
+  // torques; fast: the inlined dry law's result in contact (its relative velocity), or null
+  void add_viscous_force(const BridgeParams &, int i, int j, double ri, double rj,
+                         const double *unit, double gap, double volume, double *cache,
+                         double *fpair, double *torque_i, double *torque_j, double factor_lj,
+                         bool skip_normal, const GranularLiquid::FastContactResult *fast) const;
 
   // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
   // those touching, or within the skin of contact, when it was built (no atom moves more

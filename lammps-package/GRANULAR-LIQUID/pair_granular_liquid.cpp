@@ -714,15 +714,12 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     const int itype = type[i];
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
-    int *jlist = firstneigh[i];
     // held in registers: the stores to f and torque below would make the compiler reload them
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
     for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
-      const int jj = candidates[c];
-      int j = jlist[jj];
-      const double factor_lj = special_lj[sbmask(j)];
-      j &= NEIGHMASK;
+      const int jj = candidates[2 * c];
+      const int j = candidates[2 * c + 1] & NEIGHMASK;
 
       // many candidates are apart and unbridged: dismiss them before the history and the
       // granular model are touched (a bridge always has its touch flag set)
@@ -733,6 +730,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       const double rsq = delx * delx + dely * dely + delz * delz;
       const bool apart = rsq >= radsum * radsum;
       if (apart && !touch[jj]) continue;
+      const double factor_lj = special_lj[sbmask(candidates[2 * c + 1])];
       double *history = &allhistory[size_history * jj];
       const double *liq = history + granular_history;
       const double vbridge = liq[0] + liq[1];
@@ -1081,16 +1079,17 @@ void PairGranularLiquid::find_candidates()
     const int *touch = fix_history->firstflag[i];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    candidate_start[ii] = (int) candidate_jj.size();
+    candidate_start[ii] = (int) candidate_jj.size() / 2;
     for (int jj = 0; jj < jnum; jj++) {
       if (special_lj[sbmask(jlist[jj])] == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double reach = radius[i] + radius[j] + skin;
-      if (touch[jj] || dx * dx + dy * dy + dz * dz < reach * reach) candidate_jj.push_back(jj);
+      if (touch[jj] || dx * dx + dy * dy + dz * dz < reach * reach)
+        candidate_jj.insert(candidate_jj.end(), {jj, jlist[jj]});
     }
   }
-  candidate_start[inum] = (int) candidate_jj.size();
+  candidate_start[inum] = (int) candidate_jj.size() / 2;
 }
 
 /* ----------------------------------------------------------------------

@@ -213,7 +213,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // those touching, or within the skin of contact, when it was built (no atom moves more
   // than half the skin in between). The force pass visits only these; the rest of the longer
   // wet list (kept for the pairs that separate with a bridge) costs only at the rebuild.
-  // Entries candidate_start[ii] .. candidate_start[ii + 1] - 1 of candidate_jj
+  // Candidates candidate_start[ii] .. candidate_start[ii + 1] - 1; candidate c is the pair
+  // (jj, jlist[jj]) at candidate_jj[2 c], candidate_jj[2 c + 1] (j with its special bits), so
+  // that the loop needs no second load through the neighbor list
   std::vector<int> candidate_start, candidate_jj;
   // the contacts of this step that were not touching in the last one (ii, jj): where bridges
   // form, whose force is added after the events

@@ -314,6 +314,52 @@ TEST_F(PairLiquidTest, NoExactTableFallsBackWithAWarning)
   EXPECT_NEAR(total_liquid(2) + bridge_volume(), filler_liquid, 1e-14 * filler_liquid);
 }
 
+// the bridge forms in the step of first contact and pulls in that same step: the filler's
+// motion is prescribed, so a wet and a dry run see the same dry contact, and the force on
+// the additive differs by the capillary force at contact of the new bridge alone
+TEST_F(PairLiquidTest, NewBridgePullsInTheStepOfFirstContact)
+{
+  double force[2] = {0.0, 0.0}, volume[2] = {0.0, 0.0};
+  int steps[2] = {0, 0};
+  for (int wet = 0; wet < 2; ++wet) {
+    if (wet) {
+      BEGIN_HIDE_OUTPUT();
+      command("clear");
+      END_HIDE_OUTPUT();
+    }
+    make_pair(5.0e-6);
+    if (!wet) {
+      BEGIN_HIDE_OUTPUT();
+      command("set_liquid filler volume 0");
+      END_HIDE_OUTPUT();
+    }
+    move_filler(-PULL_SPEED);
+    while (gap() >= 0.0 && steps[wet] < 1000) {
+      run(1);
+      ++steps[wet];
+      if (gap() >= 0.0) {
+        // zero force before the first contact
+        EXPECT_EQ(lmp->atom->f[index(1)][0], 0.0);
+        EXPECT_EQ(nbridges(), 0.0);
+      }
+    }
+    force[wet] = lmp->atom->f[index(1)][0];
+    volume[wet] = bridge_volume();
+    EXPECT_EQ(nbridges(), wet ? 1.0 : 0.0);
+
+  }
+  ASSERT_EQ(steps[0], steps[1]);
+  ASSERT_GT(steps[1], 400);    // 5 um at 1e-8 m per step
+  ASSERT_LT(steps[1], 1000);
+  ASSERT_GT(volume[1], 0.0);
+  EXPECT_LT(force[0], 0.0);    // the dry contact pushes the additive away (-x)
+  GL::BridgeLawOptions opt;
+  const double expected = GL::capillary_force(opt, 0.0, volume[1], R_ADDITIVE, R_FILLER,
+                                              THETA_ADDITIVE, 0.0, GAMMA);
+  ASSERT_GT(expected, 0.0);
+  EXPECT_NEAR(force[1] - force[0], expected, 1e-12 * expected);
+}
+
 TEST_F(PairLiquidTest, ApproachWithoutContactFormsNoBridge)
 {
   make_pair(60.0e-6);

@@ -135,6 +135,15 @@ BridgeSurfaceTable::BridgeSurfaceTable(double theta_in) : theta(theta_in)
 
 /* ---------------------------------------------------------------------- */
 
+const BridgeSurfaceTable &BridgeSurfaceTable::of_angle(std::unique_ptr<BridgeSurfaceTable> &slot,
+                                                       double theta)
+{
+  if (!slot || slot->contact_angle() != theta) slot = std::make_unique<BridgeSurfaceTable>(theta);
+  return *slot;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double BridgeSurfaceTable::free_area(double volume, double r_eq) const
 {
   if (!(volume > 0.0) || !(r_eq > 0.0)) return 0.0;

@@ -18,6 +18,7 @@
 
 #include "liquid_drop.h"
 
+#include <memory>
 #include <vector>
 
 namespace GranularLiquid {
@@ -60,6 +61,10 @@ class BridgeSurfaceTable {
   static constexpr int NODES = 400;
   static constexpr double BETA_MIN = 1.0e-3;
   explicit BridgeSurfaceTable(double theta);
+  // the table of contact angle theta held in slot, built there first if it is missing or of
+  // another angle (the callers keep one slot per type pair or particle type)
+  static const BridgeSurfaceTable &of_angle(std::unique_ptr<BridgeSurfaceTable> &slot,
+                                            double theta);
   double contact_angle() const { return theta; }
   // free surface of a bridge of the given volume between surfaces of Derjaguin radius r_eq
   double free_area(double volume, double r_eq) const;

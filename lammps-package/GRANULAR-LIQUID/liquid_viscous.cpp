@@ -107,14 +107,19 @@ double GranularLiquid::jeffrey_onishi_yc_g2(double l)
 
 /* ---------------------------------------------------------------------- */
 
+double GranularLiquid::normal_lubrication_factor(ViscousBridgeVolume correction, double h,
+                                                 double volume, double rstar)
+{
+  return correction == ViscousBridgeVolume::FINITE ? finite_bridge_factor(h, volume, rstar) : 1.0;
+}
+
 static inline double normal_force(ViscousBridgeVolume correction, double gap, double v_n,
                                   double volume, double mu, double min_gap, double rstar)
 {
   if (mu == 0.0) return 0.0;
   const double h = viscous_gap(gap, min_gap);
-  double f = 6.0 * PI * mu * rstar * rstar * v_n / h;
-  if (correction == ViscousBridgeVolume::FINITE) f *= finite_bridge_factor(h, volume, rstar);
-  return f;
+  return normal_lubrication_force(normal_lubrication_factor(correction, h, volume, rstar), h, v_n,
+                                  mu, rstar);
 }
 
 double GranularLiquid::viscous_normal_force(const ViscousOptions &opt, double gap, double v_n,

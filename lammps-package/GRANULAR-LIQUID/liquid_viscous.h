@@ -103,6 +103,17 @@ double jeffrey_onishi_yc_g2(double lambda);
 
 // ---- dimensional hot path ----
 
+// the normal lubrication force in two factors, for callers that keep the first while the
+// film thickness h (the viscous gap) is fixed: the finite-bridge factor (1 - h/H)^2 (1 for
+// ViscousBridgeVolume::UNBOUNDED), and the force 6 pi mu R*^2 v_n / h times that factor
+double normal_lubrication_factor(ViscousBridgeVolume correction, double h, double volume,
+                                 double rstar);
+inline double normal_lubrication_force(double factor, double h, double v_n, double mu, double rstar)
+{
+  // multiplied last, so that the force equals 6 pi mu R*^2 v_n / h without the correction
+  return (6.0 * PI * mu * rstar * rstar * v_n / h) * factor;
+}
+
 // normal lubrication force, attraction along the centre line [force]; v_n = dh/dt
 double viscous_normal_force(const ViscousOptions &opt, double gap, double v_n, double volume,
                             double mu, double min_gap, double ri, double rj);

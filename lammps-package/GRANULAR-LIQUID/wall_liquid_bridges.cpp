@@ -318,33 +318,6 @@ bool WallLiquidBridges::contact_forces(GranularModel *model, bool contact, bool 
 }
 
 /* ----------------------------------------------------------------------
-   the finite-bridge factor (1 - h/H)^2 of the normal lubrication force of a sphere-plane
-   bridge whose film is held at h = min_gap (1 for viscous_volume unbounded), and that force
-   from it: the arithmetic of liquid_viscous.cpp (finite_bridge_factor, normal_force) in the
-   same order, so that the force from the cached factor is bit-identical to
-   GranularLiquid::viscous_normal_force_wall (the LAMMPS tests compare them bitwise)
-------------------------------------------------------------------------- */
-
-static double held_film_factor(GL::ViscousBridgeVolume correction, double volume, double min_gap,
-                               double radius)
-{
-  if (correction != GL::ViscousBridgeVolume::FINITE) return 1.0;
-  if (!(volume > 0.0)) return 0.0;
-  const double c = volume / (GL::PI * radius);
-  const double H = std::sqrt(min_gap * min_gap + c);
-  const double one_minus = c / (H * (H + min_gap));
-  return one_minus * one_minus;
-}
-
-static inline double held_film_normal_force(double factor, double dhdt, double mu, double min_gap,
-                                            double radius)
-{
-  double f = 6.0 * GL::PI * mu * radius * radius * dhdt / min_gap;
-  f *= factor;
-  return f;
-}
-
-/* ----------------------------------------------------------------------
    viscous force of a wall bridge (liquid_viscous.h, sphere-plane forms): n = unit vector
    from the particle to the wall, gap = surface gap, v_wall = velocity of the wall point.
    While gap <= min_gap the film is held at min_gap: the finite-bridge factor and c_t depend
@@ -369,7 +342,8 @@ void WallLiquidBridges::add_viscous_force(double gap, double volume, double radi
   const bool held = gap <= s0;
   if (held && !(liq[SLOT_VISC_NORMAL] > 0.0)) {
     // (viscosity > 0 and a bridge volume > 0 make the factor > 0)
-    liq[SLOT_VISC_NORMAL] = held_film_factor(options.volume_correction, volume, s0, radius);
+    liq[SLOT_VISC_NORMAL] =
+        GranularLiquid::normal_lubrication_factor(options.volume_correction, s0, volume, radius);
     liq[SLOT_VISC_TANGENTIAL] =
         GranularLiquid::viscous_tangential_coefficient_wall(s0, mu, s0, radius);
   }
@@ -377,7 +351,7 @@ void WallLiquidBridges::add_viscous_force(double gap, double volume, double radi
   double fn = 0.0;
   if (!skip_normal)
     fn = held
-        ? held_film_normal_force(liq[SLOT_VISC_NORMAL], dhdt, mu, s0, radius)
+        ? GranularLiquid::normal_lubrication_force(liq[SLOT_VISC_NORMAL], s0, dhdt, mu, radius)
         : GranularLiquid::viscous_normal_force_wall(options, gap, dhdt, volume, mu, s0, radius);
   const double vn = MathExtra::dot3(vrel, n);
   double vt[3];
@@ -404,11 +378,8 @@ double WallLiquidBridges::evaporate_bridge(double *liq, double radius, int type,
   if ((int) surface_tables.size() <= type) surface_tables.resize(type + 1);
   const double theta_particle = pair ? pair->particle_contact_angle(type) : settings.theta_i;
   const double theta = 0.5 * (theta_particle + settings.theta_i);
-  auto &table = surface_tables[type];
-  if (!table || table->contact_angle() != theta)
-    table = std::make_unique<GranularLiquid::BridgeSurfaceTable>(theta);
-  const double area =
-      table->free_area(volume, GranularLiquid::bridge_equivalent_radius(radius, 0.0));
+  const double area = GranularLiquid::BridgeSurfaceTable::of_angle(surface_tables[type], theta)
+                          .free_area(volume, GranularLiquid::bridge_equivalent_radius(radius, 0.0));
   const double loss = GranularLiquid::bridge_evaporation_loss(volume, area, rate, dt);
   if (!(loss > 0.0)) return 0.0;
   const double left = (loss < volume) ? volume - loss : 0.0;

@@ -14,8 +14,8 @@
    act until the rupture distance and return their liquid as drops.
 
    Liquid is only ever moved by the owner of a particle. Formation and rupture
-   events are found by one copy of each pair (the "master" copy) in the first
-   force pass, and applied by the owners in the order of the atom IDs
+   events are found by one copy of each pair (the "master" copy) in the force
+   pass, and applied by the owners in the order of the atom IDs
    (BridgeEventEngine), so that results do not depend on the neighbor order or
    the number of ranks. The particles' surface liquid is taken and returned
    through SurfaceLiquid.
@@ -748,15 +748,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           new_contacts.push_back(jj);
           if (is_master_copy(i, j)) {
             const bool i_is_lo = tag[i] < tag[j];
-            const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
-            const double sign = (i_is_lo ? -1.0 : 1.0) / sqrt(rsq);
-            const double rec[EVENT_SIZE] = {FORMATION,        ubuf(tag[lo]).d, ubuf(tag[hi]).d,
-                                            sign * delx,      sign * dely,     sign * delz,
-                                            radius[lo],       radius[hi],      (double) type[lo],
-                                            (double) type[hi]};
-            // the event goes to the owners of both particles
-            events_fix->attach(i, rec);
-            events_fix->attach(j, rec);
+            attach_event(FORMATION, i, j, sqrt(rsq), delx, dely, delz, radius[i_is_lo ? i : j],
+                         radius[i_is_lo ? j : i]);
           }
         } else if (apart) {
           const double r = sqrt(rsq);
@@ -765,24 +758,11 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           const double s_cutoff = sqrt(cutsq[itype][type[j]]) - radsum;
           if (gap >= s_rupture || gap >= s_cutoff) {
             if (is_master_copy(i, j)) {
-              const bool i_is_lo = tag[i] < tag[j];
-              const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
-              const double sign = (i_is_lo ? -1.0 : 1.0) / r;
-              const double v_lo = liq[SLOT_SHARE_LO], v_hi = vbridge - v_lo;
+              const double v_lo = liq[SLOT_SHARE_LO];
               // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
               const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
-              const double rec[EVENT_SIZE] = {RUPTURE + 2.0 * clipped,
-                                              ubuf(tag[lo]).d,
-                                              ubuf(tag[hi]).d,
-                                              sign * delx,
-                                              sign * dely,
-                                              sign * delz,
-                                              v_lo,
-                                              v_hi,
-                                              (double) type[lo],
-                                              (double) type[hi]};
-              events_fix->attach(i, rec);
-              events_fix->attach(j, rec);
+              attach_event(RUPTURE + 2.0 * clipped, i, j, r, delx, dely, delz, v_lo,
+                           vbridge - v_lo);
             }
             // ruptured: no force in this step; the event clears the history of every copy
             continue;
@@ -836,7 +816,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           dx[2] = delz;
           GranularLiquid::FastContactInput in;
           in.dx = dx;
-          in.r = sqrt(delx * delx + dely * dely + delz * delz);
+          in.r = sqrt(rsq);
           in.radi = radius[i];
           in.radj = radius[j];
           in.radsum = radsum;
@@ -896,8 +876,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         const double fcap = contact
             ? liq[SLOT_FORCE_CONTACT]
             : capillary_force(itype, jtype, gap, vbridge, radius[i], radius[j], outside);
-        // attractive, along the line of centres: on i towards j
-        // the unit vector from j to i, shared by the capillary and the viscous force
+        // attractive, along the line of centres (unit: from j to i, shared with the viscous
+        // force)
         const double unit[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * unit[d];
         if (bp.viscosity > 0.0) {
@@ -993,6 +973,27 @@ void PairGranularLiquid::choose_fast_contact()
     }
   }
   GranularFastContact::log_if_changed(lmp, report, fast_contact_report);
+}
+
+/* ----------------------------------------------------------------------
+   an event record of the pair i, j at distance r (del = x_i - x_j) for the owners of both
+   particles: kind, the IDs, the direction from the lower to the higher ID, a_lo and a_hi
+   (radii at formation, shares at rupture) and the types
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::attach_event(double kind, int i, int j, double r, double delx, double dely,
+                                      double delz, double a_lo, double a_hi)
+{
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  const bool i_is_lo = tag[i] < tag[j];
+  const int lo = i_is_lo ? i : j, hi = i_is_lo ? j : i;
+  const double sign = (i_is_lo ? -1.0 : 1.0) / r;
+  const double rec[EVENT_SIZE] = {
+      kind, ubuf(tag[lo]).d,   ubuf(tag[hi]).d,  sign * delx, sign * dely, sign * delz, a_lo,
+      a_hi, (double) type[lo], (double) type[hi]};
+  events_fix->attach(i, rec);
+  events_fix->attach(j, rec);
 }
 
 /* ----------------------------------------------------------------------
@@ -1150,11 +1151,10 @@ double PairGranularLiquid::evaporate_bridges(int groupbit, double rate, double d
       const BridgeParams &bp = params[type[i]][type[j]];
       // the same for both orders of the pair: the mean angle, the Derjaguin radius
       const double theta = 0.5 * (bp.theta_i + bp.theta_j);
-      auto &table = surface_tables[static_cast<size_t>(type[i]) * (ntypes + 1) + type[j]];
-      if (!table || table->contact_angle() != theta)
-        table = std::make_unique<GL::BridgeSurfaceTable>(theta);
+      const GL::BridgeSurfaceTable &table = GL::BridgeSurfaceTable::of_angle(
+          surface_tables[static_cast<size_t>(type[i]) * (ntypes + 1) + type[j]], theta);
       const double area =
-          table->free_area(vbridge, GL::bridge_equivalent_radius(radius[i], radius[j]));
+          table.free_area(vbridge, GL::bridge_equivalent_radius(radius[i], radius[j]));
       const double loss = GL::bridge_evaporation_loss(vbridge, area, rate, dt);
       if (!(loss > 0.0)) continue;
       double new_lo = 0.0, new_hi = 0.0;

@@ -190,6 +190,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   {
     law(itype, jtype).split(volume, ri, rj, ci, cj, vi, vj);
   }
+  // an event record of the pair i, j for the owners of both particles (force pass)
+  void attach_event(double kind, int i, int j, double r, double delx, double dely, double delz,
+                    double a_lo, double a_hi);
   // the force fpair on i (-fpair on j, if newton or owned), scaled by factor_lj, and its virial
   void apply_pair_force(int i, int j, double factor_lj, double *fpair, const double *dx)
   {

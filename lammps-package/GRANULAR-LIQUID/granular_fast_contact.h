@@ -47,14 +47,15 @@ struct FastContactInput {
   double meff, dt;
   bool history_update;
   double *history;    // the dry model's history values of this contact
+  // viscous: the contact's liquid bridge adds its lubrication force (liquid_viscous.h)
+  // F = -c_n (v_rel . nx) nx - c_t v_t, not bounded by friction
+  bool viscous = false;
+  double visc_normal, visc_tangential;    // read only with viscous
 };
 
 // force on i and the torques on i and j (torque_j only for pairs)
 struct FastContactResult {
   double forces[3], torque_i[3], torque_j[3];
-  // relative velocity of the surfaces at the contact, i's less j's: its component along
-  // nx = (x_i - x_j) / r and its tangential part with the rotation (for the viscous force)
-  double vnnr, vtr[3];
 };
 
 namespace FastContact {
@@ -92,7 +93,9 @@ namespace FastContact {
 }    // namespace FastContact
 
 // the dry forces of one contact (PAIR: particle pair; else a flat or region wall);
-// updates the history as the generic path does
+// updates the history as the generic path does. in.viscous: with the lubrication force of
+// a liquid bridge added after the friction limit, its torques with the dry law's lever arms
+// (the contact point), so that both share one cross product
 template <bool PAIR>
 inline void fast_contact_forces(const FastContactLaw &law, const FastContactInput &in,
                                 FastContactResult &out)
@@ -108,8 +111,7 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     nx[d] = rinv * in.dx[d];
   }
   const double vnnr = dot(vr, nx);
-  double wr[3], wr_x_n[3];
-  double *vtr = out.vtr;
+  double wr[3], wr_x_n[3], vtr[3];
   for (int d = 0; d < 3; ++d) wr[d] = in.radi * in.omegai[d] + in.radj * in.omegaj[d];
   cross(wr, nx, wr_x_n);
   for (int d = 0; d < 3; ++d) {
@@ -117,7 +119,6 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     const double vt = vr[d] - vn;
     vtr[d] = vt - wr_x_n[d];
   }
-  out.vnnr = vnnr;
 
   // normal force and damping
   const double contact_radius = sqrt(dR);
@@ -172,6 +173,11 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     } else {
       fs[0] = fs[1] = fs[2] = 0.0;
     }
+  }
+
+  if (in.viscous) {
+    f_normal_total -= in.visc_normal * vnnr;
+    for (int d = 0; d < 3; ++d) fs[d] -= in.visc_tangential * vtr[d];
   }
 
   for (int d = 0; d < 3; ++d) out.forces[d] = f_normal_total * nx[d] + fs[d];

@@ -95,7 +95,7 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
     max_liquid_type(nullptr), id_guard(nullptr), ledger(nullptr), events_fix(nullptr),
     id_events(nullptr), nclipped_run_start(0.0), surface_liquid(lmp, *this),
     event_engine(lmp, *this), attribution(nullptr), nmax_attribution(0), fast_contact_enabled(true),
-    fast_contact_pending(true)
+    fast_contact_pending(true), any_viscous(false)
 {
   cite_granular_liquid(lmp);
 
@@ -709,9 +709,11 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   }
 
   double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
+  const bool viscous_pairs = any_viscous;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const BridgeParams *params_i = params[itype];
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     // held in registers: the stores to f and torque below would make the compiler reload them
@@ -741,7 +743,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         continue;
       }
       // events: touching and already touching in the last step neither forms nor ruptures
-      if (history_update && (apart || !touch[jj]) && params[itype][type[j]].wet) {
+      if (history_update && (apart || !touch[jj]) && params_i[type[j]].wet) {
         if (!apart && !bridged) {
           // a new contact: its bridge forms in the events below (decided by the master copy)
           new_contacts.push_back(ii);
@@ -791,10 +793,9 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       double fpair[3] = {0.0, 0.0, 0.0};
       double dx[3];
       double rinv;
-      // the inlined law's result, also the relative velocity for the viscous force (null:
-      // the generic law ran, or apart)
+      // the inlined law's result; viscous_done: it holds the bridge's viscous force too
       GranularLiquid::FastContactResult fast;
-      const GranularLiquid::FastContactResult *fast_done = nullptr;
+      bool viscous_done = false;
       // the dry contact: as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026), effective mass,
       // model call, torques and forces, with the inlined law where chosen
       if (contact) {
@@ -829,8 +830,18 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           in.dt = model->dt;
           in.history_update = history_update;
           in.history = history;
+          in.viscous = viscous_pairs && bridged && params_i[jtype].viscosity > 0.0;
+          if (in.viscous) {
+            // the bridge's lubrication force joins the dry law's forces and torques
+            const BridgeParams &bp = params_i[jtype];
+            double *cache = history + granular_history + SLOT_VISC_NORMAL;
+            if (!history_update) cache[0] = 0.0;
+            viscous_coefficients(bp, 0.0, vbridge, radi, radius[j], cache, in.visc_normal,
+                                 in.visc_tangential);
+            if (!bp.viscous_overlap) in.visc_normal = 0.0;
+            viscous_done = true;
+          }
           GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
-          fast_done = &fast;
           for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
           rinv = 1.0 / in.r;
           torquesi = fast.torque_i;
@@ -870,7 +881,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       }
 
       if (bridged) {
-        const BridgeParams &bp = params[itype][jtype];
+        const BridgeParams &bp = params_i[jtype];
         const double gap = contact ? 0.0 : 1.0 / rinv - radius[i] - radius[j];
         bool outside = liq[SLOT_OUTSIDE] > 0.0;
         const double fcap = contact
@@ -880,12 +891,13 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         // force)
         const double unit[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * unit[d];
-        if (bp.viscosity > 0.0) {
+        if (bp.viscosity > 0.0 && !viscous_done) {
           double *cache = history + granular_history + SLOT_VISC_NORMAL;
           if (!history_update) cache[0] = 0.0;
-          add_viscous_force(bp, i, j, radi, radius[j], unit, gap, vbridge, cache, fpair, torque[i],
+          add_viscous_force(bp, i, j, radi, radius[j], unit, gap,
+                            contact ? radsum - 1.0 / rinv : 0.0, vbridge, cache, fpair, torque[i],
                             (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
-                            contact && !bp.viscous_overlap, fast_done);
+                            contact && !bp.viscous_overlap);
         }
         // where the partner is, should it leave the simulation before the next step
         const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
@@ -926,10 +938,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       double fpair[3];
       for (int d = 0; d < 3; ++d) fpair[d] = -liq[SLOT_FORCE_CONTACT] * unit[d];
       if (bp.viscosity > 0.0)
-        add_viscous_force(bp, i, j, radius[i], radius[j], unit, 0.0, vbridge,
-                          liq + SLOT_VISC_NORMAL, fpair, torque[i],
-                          (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
-                          !bp.viscous_overlap, nullptr);
+        add_viscous_force(bp, i, j, radius[i], radius[j], unit, 0.0,
+                          radius[i] + radius[j] - 1.0 / rinv, vbridge, liq + SLOT_VISC_NORMAL,
+                          fpair, torque[i], (newton_pair || j < nlocal) ? torque[j] : nullptr,
+                          factor_lj, !bp.viscous_overlap);
       const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
       for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = sign * dx[d];
       if (is_master_copy(i, j)) {
@@ -959,6 +971,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 void PairGranularLiquid::choose_fast_contact()
 {
   fast_contact_pending = false;
+  any_viscous = false;
   model_is_fast.assign(nmodels, 0);
   fast_laws.assign(nmodels, GranularLiquid::FastContactLaw());
   std::string report = "  granular/liquid dry contact law:\n";
@@ -969,6 +982,7 @@ void PairGranularLiquid::choose_fast_contact()
       const bool fast = GranularFastContact::choose_and_report(
           models_list[n], fast_contact_enabled, "fast_contact no", fast_laws[n], choice);
       model_is_fast[n] = fast ? 1 : 0;
+      if (params[i][j].viscosity > 0.0) any_viscous = true;
       report += fmt::format("    types {} {} {}\n", i, j, choice);
     }
   }
@@ -997,24 +1011,17 @@ void PairGranularLiquid::attach_event(double kind, int i, int j, double r, doubl
 }
 
 /* ----------------------------------------------------------------------
-   viscous force of the bridge of pair i, j (dx = x_i - x_j, rinv = 1/|dx|, gap = surface
-   gap, or 0 in contact): the normal
-   lubrication force opposing dh/dt and the tangential one opposing the slip of the surfaces
-   at the contact point, with their torques (liquid_viscous.h); added to the force on i;
-   skip_normal: without the normal part (in overlap with viscous_overlap no). While the gap
-   is at most min_gap (the film held there, in contact too) both coefficients depend only
-   on the bridge and the settings: they are computed once and kept in cache (normal, > 0
-   once computed, and tangential)
+   lubrication coefficients of the bridge of a pair: F_n = c_n dh/dt along n, F_t = -c_t v_t
+   (liquid_viscous.h). While the gap is at most min_gap (the film held there, in contact too)
+   both depend only on the bridge and the settings: computed once and kept in cache (normal,
+   > 0 once computed, and tangential)
 ------------------------------------------------------------------------- */
 
-inline void PairGranularLiquid::add_viscous_force(
-    const BridgeParams &bp, int i, int j, double ri, double rj, const double *unit, double gap,
-    double volume, double *cache, double *fpair, double *torque_i, double *torque_j,
-    double factor_lj, bool skip_normal, const GranularLiquid::FastContactResult *fast) const
+inline void PairGranularLiquid::viscous_coefficients(const BridgeParams &bp, double gap,
+                                                     double volume, double ri, double rj,
+                                                     double *cache, double &c_normal,
+                                                     double &c_tangential) const
 {
-  const double n[3] = {-unit[0], -unit[1], -unit[2]};    // from i to j
-  // coefficients: F_n = c_n dh/dt along n, F_t = -c_t v_t
-  double cn, ct;
   if (gap <= bp.min_gap) {
     // (viscosity > 0 and a bridge volume > 0 make the normal coefficient > 0)
     if (!(cache[0] > 0.0)) {
@@ -1023,37 +1030,54 @@ inline void PairGranularLiquid::add_viscous_force(
           GL::viscous_normal_force(options, 0.0, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
       cache[1] = GL::viscous_tangential_coefficient(options, 0.0, bp.viscosity, bp.min_gap, ri, rj);
     }
-    cn = cache[0];
-    ct = cache[1];
+    c_normal = cache[0];
+    c_tangential = cache[1];
   } else {
     const GL::ViscousOptions options = bp.viscous_options();
-    cn = GL::viscous_normal_force(options, gap, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
-    ct = GL::viscous_tangential_coefficient(options, gap, bp.viscosity, bp.min_gap, ri, rj);
+    c_normal =
+        GL::viscous_normal_force(options, gap, 1.0, volume, bp.viscosity, bp.min_gap, ri, rj);
+    c_tangential =
+        GL::viscous_tangential_coefficient(options, gap, bp.viscosity, bp.min_gap, ri, rj);
   }
+}
+
+/* ----------------------------------------------------------------------
+   viscous force of the bridge of pair i, j where the inlined dry law does not carry it
+   (apart, or the generic law in contact; unit = (x_i - x_j) / r, gap = surface gap, or 0 in
+   contact): the normal lubrication force opposing dh/dt and the tangential one opposing the
+   slip of the surfaces at the contact point, added to the force on i, with their torques;
+   lever arms to the contact point, R - delta/2 (the dry law's, R apart); skip_normal:
+   without the normal part (in overlap with viscous_overlap no)
+------------------------------------------------------------------------- */
+
+inline void PairGranularLiquid::add_viscous_force(const BridgeParams &bp, int i, int j, double ri,
+                                                  double rj, const double *unit, double gap,
+                                                  double delta, double volume, double *cache,
+                                                  double *fpair, double *torque_i, double *torque_j,
+                                                  double factor_lj, bool skip_normal) const
+{
+  const double n[3] = {-unit[0], -unit[1], -unit[2]};    // from i to j
+  double cn, ct;
+  viscous_coefficients(bp, gap, volume, ri, rj, cache, cn, ct);
   if (skip_normal) cn = 0.0;
   // velocity of i's surface relative to j's at the contact point: v_i - v_j + (ri w_i +
   // rj w_j) x n, its normal part vn = v_rel . n = -dh/dt (the rotation adds nothing along
-  // n) and its tangential part v_t; the inlined dry law has both already (its nx = -n)
-  double vn, vt[3];
-  if (fast) {
-    vn = -fast->vnnr;
-    for (int d = 0; d < 3; ++d) vt[d] = fast->vtr[d];
-  } else {
-    const double *vi = atom->v[i], *vj = atom->v[j];
-    const double *wi = atom->omega[i], *wj = atom->omega[j];
-    const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
-    const double vrel[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
-                            vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
-                            vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
-    vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
-    for (int d = 0; d < 3; ++d) vt[d] = vrel[d] - vn * n[d];
-  }
-  // F = c_n dh/dt n - c_t v_t = -c_n vn n - c_t v_t; torques R n x F = -c_t R n x v_t
+  // n) and its tangential part v_t
+  const double *vi = atom->v[i], *vj = atom->v[j];
+  const double *wi = atom->omega[i], *wj = atom->omega[j];
+  const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1], ri * wi[2] + rj * wj[2]};
+  const double vrel[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
+                          vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
+                          vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
+  const double vn = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
+  double vt[3];
+  for (int d = 0; d < 3; ++d) vt[d] = vrel[d] - vn * n[d];
+  // F = c_n dh/dt n - c_t v_t = -c_n vn n - c_t v_t; torques arm n x F = -c_t arm n x v_t
   const double fn = -cn * vn;
   const double f[3] = {fn * n[0] - ct * vt[0], fn * n[1] - ct * vt[1], fn * n[2] - ct * vt[2]};
   const double nxv[3] = {n[1] * vt[2] - n[2] * vt[1], n[2] * vt[0] - n[0] * vt[2],
                          n[0] * vt[1] - n[1] * vt[0]};
-  const double si = -ct * factor_lj * ri, sj = -ct * factor_lj * rj;
+  const double si = -ct * factor_lj * (ri - 0.5 * delta), sj = -ct * factor_lj * (rj - 0.5 * delta);
   for (int d = 0; d < 3; ++d) {
     fpair[d] += f[d];
     torque_i[d] += si * nxv[d];

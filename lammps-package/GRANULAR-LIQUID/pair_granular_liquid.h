@@ -205,12 +205,16 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
       ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], dx[0], dx[1],
                    dx[2]);
   }
-  // the viscous force of a bridge (unit: from j to i; ri, rj: radii), added to fpair and the
-  // torques; fast: the inlined dry law's result in contact (its relative velocity), or null
+  // the lubrication coefficients of a bridge (gap: surface gap, 0 in contact; cache: its two
+  // history slots)
+  void viscous_coefficients(const BridgeParams &, double gap, double volume, double ri, double rj,
+                            double *cache, double &c_normal, double &c_tangential) const;
+  // the viscous force of a bridge (unit: from j to i; ri, rj: radii; delta: the overlap, 0
+  // apart), added to fpair and the torques
   void add_viscous_force(const BridgeParams &, int i, int j, double ri, double rj,
-                         const double *unit, double gap, double volume, double *cache,
+                         const double *unit, double gap, double delta, double volume, double *cache,
                          double *fpair, double *torque_i, double *torque_j, double factor_lj,
-                         bool skip_normal, const GranularLiquid::FastContactResult *fast) const;
+                         bool skip_normal) const;
 
   // the pairs of the neighbor list that can touch or hold a bridge before its next rebuild:
   // those touching, or within the skin of contact, when it was built (no atom moves more
@@ -243,6 +247,8 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   std::vector<char> model_is_fast;
   std::vector<GranularLiquid::FastContactLaw> fast_laws;
   std::string fast_contact_report;    // last one logged: printed again only if it changes
+  // some type pair's bridges have a viscous force (set with the choice of the laws)
+  bool any_viscous;
   void choose_fast_contact();
 };
 

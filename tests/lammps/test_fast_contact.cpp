@@ -284,9 +284,10 @@ TEST_F(FastContactTest, OtherModelsKeepTheGenericPath)
 namespace {
 
 // a wet bed of 45 beads of two sizes falling onto a flat liquid wall and a region wall, integrated
-// for nsteps; fast: the pair_style keyword fast_contact
+// for nsteps; fast: the pair_style keyword fast_contact; viscous: keywords of the bridges'
+// viscous force in the pair style (empty: none)
 std::vector<double> run_bed(LAMMPSTest *test, LAMMPS_NS::LAMMPS *&lmp, bool fast, int nsteps,
-                            std::string &log)
+                            std::string &log, const std::string &viscous = "")
 {
   auto command = [&](const std::string &line) {
     lmp->input->one(line);
@@ -317,9 +318,9 @@ std::vector<double> run_bed(LAMMPSTest *test, LAMMPS_NS::LAMMPS *&lmp, bool fast
   command("set_liquid filler mass_fraction 0.05 density 1000");
   command(std::string("pair_style granular/liquid fast_contact ") + (fast ? "yes" : "no"));
   command("pair_coeff 1 1 " + dry +
-          " liquid mikami surface_tension 0.0728 contact_angle 0 wetting film");
+          " liquid mikami surface_tension 0.0728 contact_angle 0 wetting film" + viscous);
   command("pair_coeff 2 2 " + dry +
-          " liquid mikami surface_tension 0.0728 contact_angle 60 wetting film");
+          " liquid mikami surface_tension 0.0728 contact_angle 60 wetting film" + viscous);
   command("fix wall all wall/gran/liquid granular " + dry +
           " zplane 0.0 NULL liquid mikami surface_tension 0.0728 contact_angle 30");
   command("region cup cylinder z 0.0033 0.0033 0.0042 -1 1 side in units box");
@@ -373,6 +374,37 @@ TEST_F(FastContactTest, WholeRunOfAWetBedMatchesTheGenericPath)
     else
       worst_w = std::max(worst_w, fabs(fast[k] - generic[k]) / wscale);
   }
+  EXPECT_LT(worst_x, 1e-12);
+  EXPECT_LT(worst_w, 1e-10);
+}
+
+// With viscous bridges the inlined law carries the bridge's lubrication force of contacts
+// (after the friction limit, with the dry law's lever arms); the generic path adds the same
+// force afterwards: both runs agree to round-off
+TEST_F(FastContactTest, WholeRunOfAViscousWetBedMatchesTheGenericPath)
+{
+  std::string log_fast, log_generic;
+  const int nsteps = 6000;
+  const std::string viscous = " viscosity 0.1 min_gap 1.0e-6";
+  const std::vector<double> fast = run_bed(this, lmp, true, nsteps, log_fast, viscous);
+  const std::vector<double> generic = run_bed(this, lmp, false, nsteps, log_generic, viscous);
+  const std::vector<double> inviscid = run_bed(this, lmp, true, nsteps, log_fast);
+  ASSERT_EQ(fast.size(), generic.size());
+  ASSERT_EQ(fast.size(), inviscid.size());
+  double worst_x = 0.0, worst_w = 0.0, wscale = 0.0, viscous_effect = 0.0;
+  for (size_t k = 0; k < fast.size(); ++k)
+    if (k % 6 >= 3) wscale = std::max(wscale, fabs(generic[k]));
+  EXPECT_GT(wscale, 0.0);
+  for (size_t k = 0; k < fast.size(); ++k) {
+    if (k % 6 < 3) {
+      worst_x = std::max(worst_x, fabs(fast[k] - generic[k]) / 0.0066);
+      viscous_effect = std::max(viscous_effect, fabs(fast[k] - inviscid[k]) / 0.0066);
+    } else {
+      worst_w = std::max(worst_w, fabs(fast[k] - generic[k]) / wscale);
+    }
+  }
+  // the viscous force changed the run, and both paths changed it alike
+  EXPECT_GT(viscous_effect, 1e-4);
   EXPECT_LT(worst_x, 1e-12);
   EXPECT_LT(worst_w, 1e-10);
 }

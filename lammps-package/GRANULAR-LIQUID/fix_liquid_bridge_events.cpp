@@ -25,12 +25,18 @@ FixLiquidBridgeEvents::FixLiquidBridgeEvents(LAMMPS *lmp, int narg, char **arg) 
   if (narg != 3)
     error->all(FLERR, "Illegal fix LIQUID_BRIDGE_EVENTS command: it takes no arguments");
   // buffer room per communicated atom: a count, then (position, record) per record
-  comm_forward = comm_reverse = 1 + MAX_RECORDS_PER_ATOM * (1 + MAX_RECORD_SIZE);
+  comm_reverse = 1 + MAX_RECORDS_PER_ATOM * (1 + MAX_RECORD_SIZE);
+  // the owner rank of every ghost, sent with the ghost when the ghosts are rebuilt
+  comm_border = 1;
+  atom->add_callback(Atom::BORDER);
 }
 
 /* ---------------------------------------------------------------------- */
 
-FixLiquidBridgeEvents::~FixLiquidBridgeEvents() = default;
+FixLiquidBridgeEvents::~FixLiquidBridgeEvents()
+{
+  atom->delete_callback(id, Atom::BORDER);
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -78,9 +84,33 @@ void FixLiquidBridgeEvents::to_owners()
 
 /* ---------------------------------------------------------------------- */
 
-void FixLiquidBridgeEvents::to_ghosts()
+int FixLiquidBridgeEvents::rank_of(int i) const
 {
-  comm->forward_comm(this);
+  const int nlocal = atom->nlocal;
+  if (i < nlocal) return comm->me;
+  if (i - nlocal >= (int) ghost_rank.size())
+    error->one(FLERR, "Fix LIQUID_BRIDGE_EVENTS: no owner rank for ghost atom {}", i);
+  return ghost_rank[i - nlocal];
+}
+
+/* ----------------------------------------------------------------------
+   border communication: the owner rank of each atom sent (also of ghosts that are passed on)
+------------------------------------------------------------------------- */
+
+int FixLiquidBridgeEvents::pack_border(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; ++k) buf[k] = (double) rank_of(list[k]);
+  return n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixLiquidBridgeEvents::unpack_border(int n, int first_atom, double *buf)
+{
+  const int offset = first_atom - atom->nlocal;
+  if ((int) ghost_rank.size() < offset + n) ghost_rank.resize(offset + n);
+  for (int k = 0; k < n; ++k) ghost_rank[offset + k] = (int) buf[k];
+  return n;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -163,20 +193,4 @@ void FixLiquidBridgeEvents::check_capacity(int total, int n, int per_atom) const
                "Fix LIQUID_BRIDGE_EVENTS: {} bridge records for {} communicated atoms in one "
                "step exceed the communication buffer ({} records per atom on average)",
                (total - 1) / (1 + size), n, MAX_RECORDS_PER_ATOM);
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixLiquidBridgeEvents::pack_forward_comm(int n, int *list, double *buf, int, int *)
-{
-  check_capacity(message_size(n, list, 0), n, comm_forward);
-  if (n == 0) return 0;
-  return pack_atoms(n, list, 0, buf);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixLiquidBridgeEvents::unpack_forward_comm(int n, int first_atom, double *buf)
-{
-  unpack_atoms(n, nullptr, first_atom, buf);
 }

@@ -27,8 +27,8 @@ namespace LAMMPS_NS {
 // neighbor ranks of the communication pattern, no collective):
 // - to_owners(): records attached to ghost atoms go to the owners of those atoms (a reverse
 //   communication, relayed through the swaps like forces);
-// - to_ghosts(): records attached to owned atoms go to every ghost image of them (a forward
-//   communication).
+// - rank_of(i): the rank that owns local atom i (a ghost's owner travels with the ghost in
+//   LAMMPS's border communication), for messages straight to a partner's owner.
 // The messages hold only the records (one number when there are none); the buffers allow
 // MAX_RECORDS_PER_ATOM records per communicated atom on average.
 // Records have a fixed size per call; the pair style attaches them to local (owned or ghost)
@@ -46,7 +46,7 @@ class FixLiquidBridgeEvents : public Fix {
   void clear(int record_size);
   void attach(int atom, const double *record);
   void to_owners();
-  void to_ghosts();
+  int rank_of(int i) const;
   // records of atom i: record(k) for k = first(i); k >= 0; k = next(k)
   int first(int i) const { return (i < (int) head.size()) ? head[i] : -1; }
   int next(int k) const { return link[k]; }
@@ -57,13 +57,14 @@ class FixLiquidBridgeEvents : public Fix {
 
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
+  int pack_border(int, int *, double *) override;
+  int unpack_border(int, int, double *) override;
 
  private:
   int size;
   std::vector<int> head, link, owner, touched;
   std::vector<double> data;
+  std::vector<int> ghost_rank;    // owner rank per ghost atom (index - nlocal)
   int nrecords_of(int i) const;
   int pack_atoms(int n, const int *index, int first, double *buf) const;
   void unpack_atoms(int n, const int *index, int first, const double *buf);

@@ -18,6 +18,7 @@
 #include "granular_liquid_event_engine.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_liquid_bridge_events.h"
@@ -45,8 +46,8 @@ BridgeEventEngine::BridgeEventEngine(LAMMPS *lmp, PairGranularLiquid &pair_in) :
    the events found by the master copies of the pairs go to the owners of the two particles
    (reverse communication through the neighbor ranks); each owner applies the events of its
    particles in the order (ruptures, then formations) x partner ID, whatever rank found them;
-   the contributions to new bridges go back to the ghost copies (forward communication), so
-   that every copy of the pair's history gets the bridge. No collective call
+   the two owners of a new bridge's particles swap their contributions (exchange_contributions),
+   so that every copy of the pair's history gets the bridge. No collective call
 ------------------------------------------------------------------------- */
 
 void BridgeEventEngine::process_events()
@@ -103,39 +104,19 @@ void BridgeEventEngine::process_events()
     }
   }
 
-  // every copy of a new bridge needs both contributions: (self, partner, c) to the ghosts
-  events_fix->clear(CONTRIBUTION_SIZE);
-  for (size_t m = 0; m < contributions.size(); m += 4) {
-    const double rec[CONTRIBUTION_SIZE] = {contributions[m + 1], contributions[m + 2],
-                                           contributions[m + 3]};
-    events_fix->attach((int) contributions[m], rec);
-  }
-  events_fix->to_ghosts();
-
+  // every copy of a new bridge needs both contributions
+  exchange_contributions();
   for (size_t m = 0; m < contributions.size(); m += 4) {
     const auto self = (tagint) ubuf(contributions[m + 1]).i;
     const auto partner = (tagint) ubuf(contributions[m + 2]).i;
     const double c_self = contributions[m + 3];
-    double c_partner = 0.0;
-    bool found = false;
-    const int j = atom->map(partner);
-    for (int k = (j >= 0) ? events_fix->first(j) : -1; k >= 0 && !found; k = events_fix->next(k)) {
-      const double *rec = events_fix->record(k);
-      if ((tagint) ubuf(rec[0]).i == partner && (tagint) ubuf(rec[1]).i == self) {
-        c_partner = rec[2];
-        found = true;
-      }
-    }
-    // a rank that holds the owned atom but no copy of the pair need not see the partner
-    if (!found) {
-      if (holds_pair(atom->map(self), partner))
-        error->one(FLERR,
-                   "Pair style granular/liquid: the contribution of atom {} to its new bridge "
-                   "with atom {} did not arrive; is the ghost cutoff shorter than the pair "
-                   "cutoff?",
-                   partner, self);
-      continue;
-    }
+    const auto found = partner_contributions.find({partner, self});
+    if (found == partner_contributions.end())
+      error->one(FLERR,
+                 "Pair style granular/liquid: the contribution of atom {} to its new bridge "
+                 "with atom {} did not arrive",
+                 partner, self);
+    const double c_partner = found->second;
     const bool self_is_lo = self < partner;
     const double c_lo = self_is_lo ? c_self : c_partner, c_hi = self_is_lo ? c_partner : c_self;
     if (set_bridge(self_is_lo ? self : partner, self_is_lo ? partner : self, c_lo, c_hi, false) > 0)
@@ -143,16 +124,54 @@ void BridgeEventEngine::process_events()
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the copies of a pair are held only by the owners of its two particles (neighbor lists
+   hold pairs of owned atoms), and both owners got the formation record. So each owner
+   sends its contribution (self, partner, c) straight to the partner's owner and expects
+   exactly as many from it as it sends: point-to-point messages between the ranks that share
+   a new bridge in this step, none in a step without one, no collective
+------------------------------------------------------------------------- */
 
-bool BridgeEventEngine::holds_pair(int i, tagint partner) const
+void BridgeEventEngine::exchange_contributions()
 {
-  if (i < 0 || i >= atom->nlocal) return false;
-  const NeighList *list = pair.list;
-  const int *jlist = list->firstneigh[i];
-  for (int jj = 0; jj < list->numneigh[i]; jj++)
-    if (atom->tag[jlist[jj] & NEIGHMASK] == partner) return true;
-  return false;
+  FixLiquidBridgeEvents *events_fix = pair.events_fix;
+  const int me = comm->me;
+  partner_contributions.clear();
+  outgoing.clear();
+  for (size_t m = 0; m < contributions.size(); m += 4) {
+    const auto self = (tagint) ubuf(contributions[m + 1]).i;
+    const auto partner = (tagint) ubuf(contributions[m + 2]).i;
+    const int j = atom->map(partner);
+    if (j < 0)
+      error->one(FLERR,
+                 "Pair style granular/liquid: atom {} of a new bridge with atom {} is not on the "
+                 "rank of its partner; is the ghost cutoff shorter than the pair cutoff?",
+                 partner, self);
+    const int rank = events_fix->rank_of(j);
+    if (rank == me)
+      partner_contributions[{self, partner}] = contributions[m + 3];
+    else
+      outgoing[rank].insert(outgoing[rank].end(),
+                            {contributions[m + 1], contributions[m + 2], contributions[m + 3]});
+  }
+  if (outgoing.empty()) return;
+
+  incoming.resize(outgoing.size());
+  requests.resize(2 * outgoing.size());
+  int n = 0;
+  for (auto &peer : outgoing) {
+    incoming[n].resize(peer.second.size());
+    MPI_Irecv(incoming[n].data(), (int) incoming[n].size(), MPI_DOUBLE, peer.first,
+              CONTRIBUTION_TAG, world, &requests[2 * n]);
+    MPI_Isend(peer.second.data(), (int) peer.second.size(), MPI_DOUBLE, peer.first,
+              CONTRIBUTION_TAG, world, &requests[2 * n + 1]);
+    ++n;
+  }
+  MPI_Waitall((int) requests.size(), requests.data(), MPI_STATUSES_IGNORE);
+  for (const auto &message : incoming)
+    for (size_t m = 0; m < message.size(); m += CONTRIBUTION_SIZE)
+      partner_contributions[{(tagint) ubuf(message[m]).i, (tagint) ubuf(message[m + 1]).i}] =
+          message[m + 2];
 }
 
 /* ----------------------------------------------------------------------

@@ -18,6 +18,7 @@
 
 #include "pointers.h"
 
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -31,21 +32,20 @@ class BridgeEventEngine : protected Pointers {
   // type_lo, type_hi; a, b = radii of lo and hi (formation) or their shares (rupture). Atom
   // IDs travel as the bits of a tagint (ubuf), exact for any ID size
   static constexpr int EVENT_SIZE = 10;
-  static constexpr int CONTRIBUTION_SIZE = 3;    // tag of the giver, tag of its partner, volume
-  static constexpr double RUPTURE = 0.0;         // ruptures are processed before formations
-  static constexpr double FORMATION = 1.0;       // (a clipped rupture is RUPTURE + 2)
+  static constexpr int CONTRIBUTION_SIZE = 3;      // tag of the giver, tag of its partner, volume
+  static constexpr int CONTRIBUTION_TAG = 7243;    // MPI tag of their point-to-point messages
+  static constexpr double RUPTURE = 0.0;           // ruptures are processed before formations
+  static constexpr double FORMATION = 1.0;         // (a clipped rupture is RUPTURE + 2)
 
   BridgeEventEngine(LAMMPS *lmp, PairGranularLiquid &pair);
 
   // the events found by the master copies of the pairs (attached to the pair style's event
-  // fix): to the owners, applied there, the contributions to new bridges to the ghost copies
+  // fix): to the owners, applied there; the contributions to new bridges between the owners
   void process_events();
   // set the bridge liquid in every copy of pair (lo, hi) held by this rank; zero_all: the
   // bridge ruptured, clear the whole history and the touch flag. Returns the number of
   // master copies that got or lost a bridge by it (0 or 1)
   int set_bridge(tagint lo, tagint hi, double c_lo, double c_hi, bool zero_all);
-  // owned atom i has a copy of the pair with partner in its neighbor list
-  bool holds_pair(int i, tagint partner) const;
 
   // see PairGranularLiquid::release_unreachable_bridges(), release_bridge_side() and
   // swap_bridge_sides(), which forward here
@@ -72,6 +72,13 @@ class BridgeEventEngine : protected Pointers {
   // owned atoms to new bridges
   std::vector<std::pair<std::pair<int, tagint>, int>> owned_events;
   std::vector<double> contributions;
+
+  // the contributions of the partners of this rank's new bridges, by (giver, receiver) tag
+  void exchange_contributions();
+  std::map<std::pair<tagint, tagint>, double> partner_contributions;
+  std::map<int, std::vector<double>> outgoing;    // per partner rank
+  std::vector<std::vector<double>> incoming;
+  std::vector<MPI_Request> requests;
 };
 
 }    // namespace LAMMPS_NS

@@ -23,6 +23,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "gran_sub_mod_normal.h"
 #include "granular_model.h"
@@ -114,9 +115,7 @@ int FixWallGranRegionLiquid::find_contacts(int i, bool find_events)
                           radius + SEARCH_FACTOR * liquid.rupture_distance(volume, radius, type));
     }
   }
-  int nc = 0;
-  if (region->match(x[i][0], x[i][1], x[i][2]))
-    nc = region->surface(x[i][0], x[i][1], x[i][2], search);
+  const int nc = region_map.contacts(region, x[i], search);
   if (nc > tmax)
     error->one(FLERR, "Fix wall/gran/region/liquid: too many contacts for one particle");
 
@@ -195,6 +194,7 @@ void FixWallGranRegionLiquid::post_force(int /*vflag*/)
     region->prematch();
     region->set_velocity();
   }
+  region_map.capture(region, domain);
 
   double **x = atom->x;
   double **v = atom->v;

@@ -17,6 +17,7 @@ FixStyle(wall/gran/region/liquid,FixWallGranRegionLiquid);
 #define LMP_FIX_WALL_GRAN_REGION_LIQUID_H
 
 #include "fix_wall_gran_region.h"
+#include "granular_liquid_region_map.h"
 #include "liquid_holder.h"
 #include "region.h"
 #include "wall_liquid_bridges.h"
@@ -49,6 +50,7 @@ class FixWallGranRegionLiquid : public FixWallGranRegion, public LiquidHolder {
   // atom i's are entries step_start[i] .. step_start[i + 1] - 1, with their history slots
   std::vector<Region::Contact> step_contacts;
   std::vector<int> step_slots, step_start;
+  RegionMotionMap region_map;    // the region's rotation in this step, for find_contacts()
 
   int find_contacts(int i, bool find_events);
   void remove_slot(int i, int slot);

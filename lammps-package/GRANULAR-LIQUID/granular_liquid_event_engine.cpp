@@ -167,11 +167,23 @@ void BridgeEventEngine::exchange_contributions()
               CONTRIBUTION_TAG, world, &requests[2 * n + 1]);
     ++n;
   }
-  MPI_Waitall((int) requests.size(), requests.data(), MPI_STATUSES_IGNORE);
-  for (const auto &message : incoming)
+  statuses.resize(requests.size());
+  MPI_Waitall((int) requests.size(), requests.data(), statuses.data());
+  n = 0;
+  for (const auto &peer : outgoing) {
+    // both owners hold the same records, so a partner rank sends as many as it gets
+    int count = 0;
+    MPI_Get_count(&statuses[2 * n], MPI_DOUBLE, &count);
+    if (count != (int) peer.second.size())
+      error->one(FLERR,
+                 "Pair style granular/liquid: rank {} sent {} contributions to new bridges, "
+                 "{} were expected",
+                 peer.first, count / CONTRIBUTION_SIZE, peer.second.size() / CONTRIBUTION_SIZE);
+    const std::vector<double> &message = incoming[n++];
     for (size_t m = 0; m < message.size(); m += CONTRIBUTION_SIZE)
       partner_contributions[{(tagint) ubuf(message[m]).i, (tagint) ubuf(message[m + 1]).i}] =
           message[m + 2];
+  }
 }
 
 /* ----------------------------------------------------------------------

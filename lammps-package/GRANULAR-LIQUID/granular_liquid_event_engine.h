@@ -79,6 +79,7 @@ class BridgeEventEngine : protected Pointers {
   std::map<int, std::vector<double>> outgoing;    // per partner rank
   std::vector<std::vector<double>> incoming;
   std::vector<MPI_Request> requests;
+  std::vector<MPI_Status> statuses;
 };
 
 }    // namespace LAMMPS_NS

@@ -709,6 +709,9 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   }
 
   double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
+  // the counts of pvector: compute pair reads them only in steps that tally energy (it
+  // stops with an error otherwise), so the other steps need not count
+  const bool tally_bridges = eflag_global != 0;
   const bool viscous_pairs = any_viscous;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -903,7 +906,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
         double *n_lo_hi = history + granular_history + SLOT_NX;
         for (int d = 0; d < 3; ++d) n_lo_hi[d] = sign * dx[d];
-        if (is_master_copy(i, j)) {
+        if (tally_bridges && is_master_copy(i, j)) {
           nbridges += 1.0;
           vbridges += vbridge;
           if (outside) noutside += 1.0;
@@ -944,7 +947,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
                           factor_lj, !bp.viscous_overlap);
       const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
       for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = sign * dx[d];
-      if (is_master_copy(i, j)) {
+      if (tally_bridges && is_master_copy(i, j)) {
         nbridges += 1.0;
         vbridges += vbridge;
         if (liq[SLOT_OUTSIDE] > 0.0) noutside += 1.0;
@@ -954,12 +957,14 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   }
 
   // pvector is summed over ranks by compute pair: every value is this rank's part
-  pvector[NBRIDGES] = nbridges;
-  pvector[VBRIDGES] = vbridges;
+  if (tally_bridges) {
+    pvector[NBRIDGES] = nbridges;
+    pvector[VBRIDGES] = vbridges;
+    pvector[NOUTSIDE] = noutside;
+  }
   pvector[NFORMED] = ledger->local(FixLiquidLedger::BRIDGES_FORMED);
   pvector[NRUPTURED] = ledger->local(FixLiquidLedger::BRIDGES_RUPTURED);
   pvector[NCLIPPED] = ledger->local(FixLiquidLedger::BRIDGES_CLIPPED);
-  pvector[NOUTSIDE] = noutside;
   pvector[NRELEASED] = event_engine.released();
 }
 

@@ -89,8 +89,7 @@ void BridgeEventEngine::process_events()
     const double n_to_partner[3] = {sign * rec[3], sign * rec[4], sign * rec[5]};
     if (rec[0] == FORMATION) {
       const double c = surface.cap_contribution(i, n_to_partner, i_is_lo ? rec[7] : rec[6]);
-      contributions.insert(contributions.end(),
-                           {(double) i, ubuf(tag[i]).d, ubuf(i_is_lo ? hi : lo).d, c});
+      contributions.insert(contributions.end(), {ubuf(tag[i]).d, ubuf(i_is_lo ? hi : lo).d, c});
     } else {
       // the rank holding the master copy counts the rupture
       if (set_bridge(lo, hi, 0.0, 0.0, true) > 0) {
@@ -106,10 +105,10 @@ void BridgeEventEngine::process_events()
 
   // every copy of a new bridge needs both contributions
   exchange_contributions();
-  for (size_t m = 0; m < contributions.size(); m += 4) {
-    const auto self = (tagint) ubuf(contributions[m + 1]).i;
-    const auto partner = (tagint) ubuf(contributions[m + 2]).i;
-    const double c_self = contributions[m + 3];
+  for (size_t m = 0; m < contributions.size(); m += CONTRIBUTION_SIZE) {
+    const auto self = (tagint) ubuf(contributions[m]).i;
+    const auto partner = (tagint) ubuf(contributions[m + 1]).i;
+    const double c_self = contributions[m + 2];
     const auto found = partner_contributions.find({partner, self});
     if (found == partner_contributions.end())
       error->one(FLERR,
@@ -138,9 +137,9 @@ void BridgeEventEngine::exchange_contributions()
   const int me = comm->me;
   partner_contributions.clear();
   outgoing.clear();
-  for (size_t m = 0; m < contributions.size(); m += 4) {
-    const auto self = (tagint) ubuf(contributions[m + 1]).i;
-    const auto partner = (tagint) ubuf(contributions[m + 2]).i;
+  for (size_t m = 0; m < contributions.size(); m += CONTRIBUTION_SIZE) {
+    const auto self = (tagint) ubuf(contributions[m]).i;
+    const auto partner = (tagint) ubuf(contributions[m + 1]).i;
     const int j = atom->map(partner);
     if (j < 0)
       error->one(FLERR,
@@ -149,10 +148,10 @@ void BridgeEventEngine::exchange_contributions()
                  partner, self);
     const int rank = events_fix->rank_of(j);
     if (rank == me)
-      partner_contributions[{self, partner}] = contributions[m + 3];
+      partner_contributions[{self, partner}] = contributions[m + 2];
     else
-      outgoing[rank].insert(outgoing[rank].end(),
-                            {contributions[m + 1], contributions[m + 2], contributions[m + 3]});
+      outgoing[rank].insert(outgoing[rank].end(), contributions.begin() + m,
+                            contributions.begin() + m + CONTRIBUTION_SIZE);
   }
   if (outgoing.empty()) return;
 

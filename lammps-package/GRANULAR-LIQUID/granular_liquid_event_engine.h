@@ -69,7 +69,7 @@ class BridgeEventEngine : protected Pointers {
   std::vector<Release> releases;
 
   // the events of the owned atoms in the order they are applied, and the contributions of
-  // owned atoms to new bridges
+  // owned atoms to new bridges (CONTRIBUTION_SIZE values each)
   std::vector<std::pair<std::pair<int, tagint>, int>> owned_events;
   std::vector<double> contributions;
 

@@ -96,9 +96,18 @@ namespace FastContact {
 // updates the history as the generic path does. in.viscous: with the lubrication force of
 // a liquid bridge added after the friction limit, its torques with the dry law's lever arms
 // (the contact point), so that both share one cross product
+// always inlined: its one call per contact site keeps the result in registers (a call
+// writes it to memory and the caller reads it back in wider loads than the stores, which
+// stalls the store forwarding of x86 cores)
+#if defined(__GNUC__)
+#define GRANULAR_LIQUID_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define GRANULAR_LIQUID_ALWAYS_INLINE inline
+#endif
+
 template <bool PAIR>
-inline void fast_contact_forces(const FastContactLaw &law, const FastContactInput &in,
-                                FastContactResult &out)
+GRANULAR_LIQUID_ALWAYS_INLINE void
+fast_contact_forces(const FastContactLaw &law, const FastContactInput &in, FastContactResult &out)
 {
   using namespace FastContact;
   const double rinv = 1.0 / in.r;
@@ -127,9 +136,11 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
   if (law.damping == FastContactLaw::DAMPING_VISCOELASTIC) {
     damp_prefactor = law.damp * in.meff * contact_radius;
   } else {
+    // LAMMPS: meff F_ne / delta, which is meff k a for Hertz (no division on the critical
+    // path; equal to round-off)
     double stiffness_mass = 0.0;
     if (delta > 0.0) {
-      stiffness_mass = in.meff * f_normal / delta;
+      stiffness_mass = in.meff * law.k_normal * contact_radius;
       if (stiffness_mass < 0.0) stiffness_mass = 0.0;
     }
     damp_prefactor = law.damp * sqrt(stiffness_mass);
@@ -139,8 +150,10 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
   if (law.limit_damping && f_normal_total < 0.0) f_normal_total = 0.0;
   const double f_normal_crit = fabs(f_normal_total);
 
-  // tangential force: spring (history) and dashpot, limited by Coulomb friction
-  double *shear = in.history + law.tangential_index;
+  // tangential force: spring (history) and dashpot, limited by Coulomb friction; the
+  // spring's history in locals, stored once
+  double *shear_history = in.history + law.tangential_index;
+  double shear[3] = {shear_history[0], shear_history[1], shear_history[2]};
   const double damp_tangential = law.xt * damp_prefactor;
   const double f_shear_crit = f_normal_crit * law.mu_tangential;
   const double k_shear = (law.tangential == FastContactLaw::TANGENTIAL_MINDLIN)
@@ -160,10 +173,12 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     fs_damp[d] = -damp_tangential * vtr[d];
     fs[d] += fs_damp[d];
   }
-  const double fs_magnitude = length(fs);
-  if (fs_magnitude > f_shear_crit) {
-    if (length(shear) != 0.0) {
-      const double scale = f_shear_crit / fs_magnitude;
+  // LAMMPS: |fs| > F_crit; in squares, so that the branch does not wait for a square root
+  // (the two tests differ only where the limited and the free force agree to round-off)
+  const double fs_squared = dot(fs, fs);
+  if (fs_squared > f_shear_crit * f_shear_crit) {
+    if (dot(shear, shear) != 0.0) {
+      const double scale = f_shear_crit / sqrt(fs_squared);
       const double unstretch = -1.0 / k_shear;
       for (int d = 0; d < 3; ++d) {
         fs[d] *= scale;
@@ -174,23 +189,25 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
       fs[0] = fs[1] = fs[2] = 0.0;
     }
   }
+  for (int d = 0; d < 3; ++d) shear_history[d] = shear[d];
 
   if (in.viscous) {
     f_normal_total -= in.visc_normal * vnnr;
     for (int d = 0; d < 3; ++d) fs[d] -= in.visc_tangential * vtr[d];
   }
 
-  for (int d = 0; d < 3; ++d) out.forces[d] = f_normal_total * nx[d] + fs[d];
-  cross(nx, fs, out.torque_i);
-  for (int d = 0; d < 3; ++d) out.torque_i[d] *= -1;
+  // built in locals and stored once at the end: out is not read back
+  double torque_i[3], torque_j[3] = {0.0, 0.0, 0.0};
+  cross(nx, fs, torque_i);
+  for (int d = 0; d < 3; ++d) torque_i[d] *= -1;
   if (PAIR) {
     const double arm_i = in.radi - 0.5 * delta, arm_j = in.radj - 0.5 * delta;
     for (int d = 0; d < 3; ++d) {
-      out.torque_j[d] = out.torque_i[d] * arm_j;
-      out.torque_i[d] *= arm_i;
+      torque_j[d] = torque_i[d] * arm_j;
+      torque_i[d] *= arm_i;
     }
   } else {
-    for (int d = 0; d < 3; ++d) out.torque_i[d] *= in.radi;
+    for (int d = 0; d < 3; ++d) torque_i[d] *= in.radi;
   }
 
   // rolling resistance (SDS): spring on the rolling displacement and dashpot, limited
@@ -214,11 +231,12 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     }
     double fr[3];
     for (int d = 0; d < 3; ++d) fr[d] = -law.k_rolling * roll[d] + -law.gamma_rolling * vrl[d];
-    const double fr_magnitude = length(fr);
-    if (fr_magnitude > f_roll_crit) {
-      if (length(roll) != 0.0) {
+    // as the tangential limit: in squares
+    const double fr_squared = dot(fr, fr);
+    if (fr_squared > f_roll_crit * f_roll_crit) {
+      if (dot(roll, roll) != 0.0) {
         const double k_inv = 1.0 / law.k_rolling;
-        const double fr_inv = 1.0 / fr_magnitude;
+        const double fr_inv = 1.0 / sqrt(fr_squared);
         const double elastic = -f_roll_crit * k_inv * fr_inv;
         const double viscous = -law.gamma_rolling * k_inv;
         for (int d = 0; d < 3; ++d) {
@@ -239,9 +257,15 @@ inline void fast_contact_forces(const FastContactLaw &law, const FastContactInpu
     cross(nx, fr, torque_roll);
     for (int d = 0; d < 3; ++d) {
       torque_roll[d] *= in.reff;
-      out.torque_i[d] += torque_roll[d];
-      if (PAIR) out.torque_j[d] -= torque_roll[d];
+      torque_i[d] += torque_roll[d];
+      if (PAIR) torque_j[d] -= torque_roll[d];
     }
+  }
+
+  for (int d = 0; d < 3; ++d) {
+    out.forces[d] = f_normal_total * nx[d] + fs[d];
+    out.torque_i[d] = torque_i[d];
+    if (PAIR) out.torque_j[d] = torque_j[d];
   }
 }
 

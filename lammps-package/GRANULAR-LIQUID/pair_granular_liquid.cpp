@@ -812,7 +812,9 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         double meff = mi * mj / (mi + mj);
         if (mask[i] & freeze_group_bit) meff = mj;
         if (mask[j] & freeze_group_bit) meff = mi;
-        double *torquesi, *torquesj;
+        // the torques in locals, copied from either path: a pointer to one or the other
+        // would keep the inlined law's results in memory
+        double torque_on_i[3], torque_on_j[3];
         if (fast_law) {
           // the same law inlined (granular_fast_contact.h): no virtual calls, no copies
           dx[0] = delx;
@@ -847,8 +849,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
           GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
           for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
           rinv = 1.0 / in.r;
-          torquesi = fast.torque_i;
-          torquesj = fast.torque_j;
+          for (int d = 0; d < 3; ++d) {
+            torque_on_i[d] = fast.torque_i[d];
+            torque_on_j[d] = fast.torque_j[d];
+          }
         } else {
           model->meff = meff;
           model->vi = v[i];
@@ -862,15 +866,14 @@ void PairGranularLiquid::compute(int eflag, int vflag)
             dx[d] = model->dx[d];
           }
           rinv = model->rinv;
-          torquesi = model->torquesi;
-          torquesj = model->torquesj;
+          for (int d = 0; d < 3; ++d) {
+            torque_on_i[d] = model->torquesi[d];
+            torque_on_j[d] = model->torquesj[d];
+          }
         }
-        MathExtra::scale3(factor_lj, torquesi);
-        MathExtra::add3(torque[i], torquesi, torque[i]);
-        if (newton_pair || j < nlocal) {
-          MathExtra::scale3(factor_lj, torquesj);
-          MathExtra::add3(torque[j], torquesj, torque[j]);
-        }
+        for (int d = 0; d < 3; ++d) torque[i][d] += factor_lj * torque_on_i[d];
+        if (newton_pair || j < nlocal)
+          for (int d = 0; d < 3; ++d) torque[j][d] += factor_lj * torque_on_j[d];
       } else {
         // apart: the dry law does not act, its history starts afresh at the next contact
         for (int k = 0; k < granular_history; ++k) history[k] = 0.0;

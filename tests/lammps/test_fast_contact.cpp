@@ -285,16 +285,17 @@ namespace {
 
 // a wet bed of 45 beads of two sizes falling onto a flat liquid wall and a region wall, integrated
 // for nsteps; fast: the pair_style keyword fast_contact; viscous: keywords of the bridges'
-// viscous force in the pair style (empty: none)
+// viscous force in the pair style (empty: none); friction: the particles' friction coefficient
 std::vector<double> run_bed(LAMMPSTest *test, LAMMPS_NS::LAMMPS *&lmp, bool fast, int nsteps,
-                            std::string &log, const std::string &viscous = "")
+                            std::string &log, const std::string &viscous = "",
+                            const std::string &friction = "0.5")
 {
   auto command = [&](const std::string &line) {
     lmp->input->one(line);
   };
   const std::string dry =
-      "hertz/material 5.4e8 0.6 0.25 damping coeff_restitution tangential mindlin NULL 0.9258 "
-      "0.5 rolling sds 1.0e3 0.0 0.01";
+      "hertz/material 5.4e8 0.6 0.25 damping coeff_restitution tangential mindlin NULL 0.9258 " +
+      friction + " rolling sds 1.0e3 0.0 0.01";
   ::testing::internal::CaptureStdout();
   command("clear");
   command("units si");
@@ -350,32 +351,60 @@ std::vector<double> run_bed(LAMMPSTest *test, LAMMPS_NS::LAMMPS *&lmp, bool fast
 
 }    // namespace
 
+// Both paths evaluate the same formulas, but not in the same operations everywhere (the
+// inlined law has no division in the damping and tests the friction limit in squares), so
+// they differ in the last bits of some forces; over 6000 steps of a packing those
+// differences grow. The bounds below (1e-10 of the box in positions, 1e-8 in spins) are far
+// below what a change of the law by one part in a million makes, which the test checks too
+static constexpr double WHOLE_RUN_POSITIONS = 1e-10, WHOLE_RUN_SPINS = 1e-8;
+
+namespace {
+
+// the worst difference of positions (relative to the box) and spins (relative to the largest
+// spin of b) between two final states of run_bed
+void compare_states(const std::vector<double> &a, const std::vector<double> &b, double &worst_x,
+                    double &worst_w)
+{
+  double wscale = 0.0;
+  worst_x = worst_w = 0.0;
+  for (size_t k = 0; k < b.size(); ++k)
+    if (k % 6 >= 3) wscale = std::max(wscale, fabs(b[k]));
+  EXPECT_GT(wscale, 0.0);
+  for (size_t k = 0; k < b.size(); ++k) {
+    if (k % 6 < 3)
+      worst_x = std::max(worst_x, fabs(a[k] - b[k]) / 0.0066);
+    else
+      worst_w = std::max(worst_w, fabs(a[k] - b[k]) / wscale);
+  }
+}
+
+}    // namespace
+
 TEST_F(FastContactTest, WholeRunOfAWetBedMatchesTheGenericPath)
 {
-  std::string log_fast, log_generic;
+  std::string log_fast, log_generic, log_changed;
   const int nsteps = 6000;
   const std::vector<double> fast = run_bed(this, lmp, true, nsteps, log_fast);
   const std::vector<double> generic = run_bed(this, lmp, false, nsteps, log_generic);
+  // the law changed by 1e-6 in its friction coefficient
+  const std::vector<double> changed =
+      run_bed(this, lmp, true, nsteps, log_changed, "", "0.5000005");
   EXPECT_THAT(log_fast, ContainsRegex("types 1 2 .*: inlined fast path"));
   EXPECT_THAT(log_fast, ContainsRegex("wall/gran/liquid dry contact law .*: inlined fast path"));
   EXPECT_THAT(log_fast,
               ContainsRegex("wall/gran/region/liquid dry contact law .*: inlined fast path"));
   EXPECT_THAT(log_generic, ContainsRegex("generic GranularModel \\(fast_contact no"));
   ASSERT_EQ(fast.size(), generic.size());
+  ASSERT_EQ(fast.size(), changed.size());
   ASSERT_GT(fast.size(), 0u);
-  // the beads have landed and touch each other and the walls
-  double worst_x = 0.0, worst_w = 0.0, wscale = 0.0;
-  for (size_t k = 0; k < fast.size(); ++k)
-    if (k % 6 >= 3) wscale = std::max(wscale, fabs(generic[k]));
-  EXPECT_GT(wscale, 0.0);
-  for (size_t k = 0; k < fast.size(); ++k) {
-    if (k % 6 < 3)
-      worst_x = std::max(worst_x, fabs(fast[k] - generic[k]) / 0.0066);
-    else
-      worst_w = std::max(worst_w, fabs(fast[k] - generic[k]) / wscale);
-  }
-  EXPECT_LT(worst_x, 1e-12);
-  EXPECT_LT(worst_w, 1e-10);
+  double worst_x, worst_w, changed_x, changed_w;
+  compare_states(fast, generic, worst_x, worst_w);
+  EXPECT_LT(worst_x, WHOLE_RUN_POSITIONS);
+  EXPECT_LT(worst_w, WHOLE_RUN_SPINS);
+  // the bounds would see a law that is off by one part in a million
+  compare_states(changed, generic, changed_x, changed_w);
+  EXPECT_GT(changed_x, 100.0 * WHOLE_RUN_POSITIONS);
+  EXPECT_GT(changed_w, 100.0 * WHOLE_RUN_SPINS);
 }
 
 // With viscous bridges the inlined law carries the bridge's lubrication force of contacts
@@ -391,20 +420,11 @@ TEST_F(FastContactTest, WholeRunOfAViscousWetBedMatchesTheGenericPath)
   const std::vector<double> inviscid = run_bed(this, lmp, true, nsteps, log_fast);
   ASSERT_EQ(fast.size(), generic.size());
   ASSERT_EQ(fast.size(), inviscid.size());
-  double worst_x = 0.0, worst_w = 0.0, wscale = 0.0, viscous_effect = 0.0;
-  for (size_t k = 0; k < fast.size(); ++k)
-    if (k % 6 >= 3) wscale = std::max(wscale, fabs(generic[k]));
-  EXPECT_GT(wscale, 0.0);
-  for (size_t k = 0; k < fast.size(); ++k) {
-    if (k % 6 < 3) {
-      worst_x = std::max(worst_x, fabs(fast[k] - generic[k]) / 0.0066);
-      viscous_effect = std::max(viscous_effect, fabs(fast[k] - inviscid[k]) / 0.0066);
-    } else {
-      worst_w = std::max(worst_w, fabs(fast[k] - generic[k]) / wscale);
-    }
-  }
+  double worst_x, worst_w, viscous_effect, viscous_effect_w;
+  compare_states(fast, generic, worst_x, worst_w);
+  compare_states(fast, inviscid, viscous_effect, viscous_effect_w);
   // the viscous force changed the run, and both paths changed it alike
   EXPECT_GT(viscous_effect, 1e-4);
-  EXPECT_LT(worst_x, 1e-12);
-  EXPECT_LT(worst_w, 1e-10);
+  EXPECT_LT(worst_x, WHOLE_RUN_POSITIONS);
+  EXPECT_LT(worst_w, WHOLE_RUN_SPINS);
 }

@@ -255,6 +255,68 @@ bool AtomVecSphereLiquid::outside_nonperiodic_box(int i) const
 }
 
 /* ----------------------------------------------------------------------
+   forward communication with velocities (comm_modify vel yes, as granular runs need): for
+   fixed radii and no velocity remapping of a deforming box, x, v and omega of each ghost
+   in one record, in a plain loop; LAMMPS's generic loop over the registered fields costs
+   about 1.5 x as much per ghost. Pack and unpack decide alike (radvary is fixed by the
+   style's arguments, deform_vremap at init), so that they agree on the layout
+------------------------------------------------------------------------- */
+
+int AtomVecSphereLiquid::pack_comm_vel(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  if (radvary || deform_vremap) return AtomVec::pack_comm_vel(n, list, buf, pbc_flag, pbc);
+  double dx = 0.0, dy = 0.0, dz = 0.0;
+  if (pbc_flag) {
+    if (domain->triclinic == 0) {
+      dx = pbc[0] * domain->xprd;
+      dy = pbc[1] * domain->yprd;
+      dz = pbc[2] * domain->zprd;
+    } else {
+      dx = pbc[0] * domain->xprd + pbc[5] * domain->xy + pbc[4] * domain->xz;
+      dy = pbc[1] * domain->yprd + pbc[3] * domain->yz;
+      dz = pbc[2] * domain->zprd;
+    }
+  }
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    const int j = list[i];
+    buf[m++] = x[j][0] + dx;
+    buf[m++] = x[j][1] + dy;
+    buf[m++] = x[j][2] + dz;
+    buf[m++] = v[j][0];
+    buf[m++] = v[j][1];
+    buf[m++] = v[j][2];
+    buf[m++] = omega[j][0];
+    buf[m++] = omega[j][1];
+    buf[m++] = omega[j][2];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSphereLiquid::unpack_comm_vel(int n, int first, double *buf)
+{
+  if (radvary || deform_vremap) {
+    AtomVec::unpack_comm_vel(n, first, buf);
+    return;
+  }
+  int m = 0;
+  const int last = first + n;
+  for (int i = first; i < last; i++) {
+    x[i][0] = buf[m++];
+    x[i][1] = buf[m++];
+    x[i][2] = buf[m++];
+    v[i][0] = buf[m++];
+    v[i][1] = buf[m++];
+    v[i][2] = buf[m++];
+    omega[i][0] = buf[m++];
+    omega[i][1] = buf[m++];
+    omega[i][2] = buf[m++];
+  }
+}
+
+/* ----------------------------------------------------------------------
    copy atom i to j; delflag = 1: j leaves this rank. Unless j was just packed for
    migration, it leaves the simulation (delete_atoms, fix evaporate, change_box, ...)
 ------------------------------------------------------------------------- */

@@ -52,6 +52,10 @@ class AtomVecSphereLiquid : public AtomVecSphere {
   // without being packed for migration are deleted; atoms packed for migration while
   // outside a non-periodic boundary are booked as lost (and unbooked if a rank takes them)
   void init() override;
+  // the ghosts' positions, velocities and spins of every step, written out for fixed radii
+  // (else LAMMPS's generic field loop)
+  int pack_comm_vel(int, int *, double *, int, int *) override;
+  void unpack_comm_vel(int, int, double *) override;
   void copy(int, int, int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(double *) override;

@@ -722,18 +722,26 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     // held in registers: the stores to f and torque below would make the compiler reload them
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
 
-    for (int c = candidate_start[ii]; c < candidate_start[ii + 1]; c++) {
-      const int jj = candidates[2 * c];
-      const int j = candidates[2 * c + 1] & NEIGHMASK;
-
+    const int cend = candidate_start[ii + 1];
+    for (int c = candidate_start[ii]; c < cend; c++) {
       // many candidates are apart and unbridged: dismiss them before the history and the
-      // granular model are touched (a bridge always has its touch flag set)
-      const double *xj = x[j];
-      const double delx = xi - xj[0], dely = yi - xj[1];
-      const double delz = zi - xj[2];
-      const double radsum = radi + radius[j];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const bool apart = rsq >= radsum * radsum;
+      // granular model are touched (a bridge always has its touch flag set), in a loop of
+      // their own (the compiler then keeps its values in registers)
+      int jj, j;
+      double delx, dely, delz, radsum, rsq;
+      bool apart;
+      for (;; c++) {
+        jj = candidates[2 * c];
+        j = candidates[2 * c + 1] & NEIGHMASK;
+        const double *xj = x[j];
+        delx = xi - xj[0];
+        dely = yi - xj[1];
+        delz = zi - xj[2];
+        radsum = radi + radius[j];
+        rsq = delx * delx + dely * dely + delz * delz;
+        apart = rsq >= radsum * radsum;
+        if (!apart || touch[jj] || c + 1 == cend) break;
+      }
       if (apart && !touch[jj]) continue;
       const double factor_lj = special_lj[sbmask(candidates[2 * c + 1])];
       double *history = &allhistory[size_history * jj];

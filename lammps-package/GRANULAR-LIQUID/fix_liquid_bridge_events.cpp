@@ -163,8 +163,15 @@ void FixLiquidBridgeEvents::unpack_atoms(int n, const int *index, int first_atom
 
 int FixLiquidBridgeEvents::pack_reverse_comm(int n, int first_atom, double *buf)
 {
-  check_capacity(message_size(n, nullptr, first_atom), n, comm_reverse);
   if (n == 0) return 0;
+  // most steps no atom of the message has a record: say so without visiting its atoms
+  bool any = false;
+  for (const int i : touched) any = any || (i >= first_atom && i < first_atom + n);
+  if (!any) {
+    buf[0] = 0.0;
+    return 1;
+  }
+  check_capacity(message_size(n, nullptr, first_atom), n, comm_reverse);
   return pack_atoms(n, nullptr, first_atom, buf);
 }
 

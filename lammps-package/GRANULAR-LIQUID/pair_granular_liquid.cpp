@@ -95,7 +95,7 @@ PairGranularLiquid::PairGranularLiquid(LAMMPS *lmp) :
     max_liquid_type(nullptr), id_guard(nullptr), ledger(nullptr), events_fix(nullptr),
     id_events(nullptr), nclipped_run_start(0.0), surface_liquid(lmp, *this),
     event_engine(lmp, *this), attribution(nullptr), nmax_attribution(0), fast_contact_enabled(true),
-    fast_contact_pending(true), any_viscous(false)
+    fast_contact_pending(true), any_viscous(false), any_wet(true)
 {
   cite_granular_liquid(lmp);
 
@@ -931,7 +931,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   if (history_update) {
     // on one rank, a step without events has nothing to move or apply (most steps); with
     // several, another rank may have found one for an atom of this rank
-    if (comm->nprocs > 1 || !events_fix->atoms_with_records().empty())
+    if ((comm->nprocs > 1 && any_wet) || !events_fix->atoms_with_records().empty())
       event_engine.process_events();
     // the new contacts that got a bridge just now: its force in this step (in contact: the
     // capillary force at contact and the viscous force with the film at min_gap)
@@ -988,6 +988,7 @@ void PairGranularLiquid::choose_fast_contact()
 {
   fast_contact_pending = false;
   any_viscous = false;
+  any_wet = false;
   model_is_fast.assign(nmodels, 0);
   fast_laws.assign(nmodels, GranularLiquid::FastContactLaw());
   std::string report = "  granular/liquid dry contact law:\n";
@@ -999,6 +1000,7 @@ void PairGranularLiquid::choose_fast_contact()
           models_list[n], fast_contact_enabled, "fast_contact no", fast_laws[n], choice);
       model_is_fast[n] = fast ? 1 : 0;
       if (params[i][j].viscosity > 0.0) any_viscous = true;
+      if (params[i][j].wet || params[j][i].wet) any_wet = true;
       report += fmt::format("    types {} {} {}\n", i, j, choice);
     }
   }

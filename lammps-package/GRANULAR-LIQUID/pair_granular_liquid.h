@@ -249,6 +249,9 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   std::string fast_contact_report;    // last one logged: printed again only if it changes
   // some type pair's bridges have a viscous force (set with the choice of the laws)
   bool any_viscous;
+  // some type pair forms bridges: without one no event can be found on any rank (the same
+  // settings everywhere), so the event exchange is skipped
+  bool any_wet;
   void choose_fast_contact();
 };
 

@@ -41,7 +41,7 @@ class MpiCollectives(unittest.TestCase):
         cls.per_step = {}
         cls.thermo = {}
         for nprocs in (2, 4):
-            for wet in (0, 1):
+            for wet in (0, 1, 2):
                 short, _ = counts(cls.tmp.name, "s%d%d" % (nprocs, wet), nprocs, wet, SHORT)
                 long_, rows = counts(cls.tmp.name, "l%d%d" % (nprocs, wet), nprocs, wet, LONG)
                 cls.per_step[nprocs, wet] = [
@@ -69,6 +69,21 @@ class MpiCollectives(unittest.TestCase):
                 self.assertLessEqual(wet["collectives"], dry["collectives"],
                                      "%d ranks, rank %d" % (nprocs, rank))
                 self.assertEqual(wet["allgather"] + wet["allgatherv"], 0.0)
+
+    def test_pair_style_without_liquid_sends_what_the_dry_one_sends(self):
+        # no type pair forms bridges: no rank can find an event, so the step has no event
+        # exchange (its reverse communication would add a message per swap with another
+        # rank, 2 or more per step); the two runs may reneighbor at other steps (their
+        # trajectories differ in the last bits), hence the tolerance of 0.5 per step
+        for nprocs in (2, 4):
+            for rank in range(nprocs):
+                none = self.per_step[nprocs, 2][rank]
+                dry = self.per_step[nprocs, 0][rank]
+                print("%d ranks, rank %d: messages per step granular/liquid without liquid "
+                      "%.2f, granular %.2f" % (nprocs, rank, none["messages"], dry["messages"]))
+                self.assertLess(abs(none["messages"] - dry["messages"]), 0.5,
+                                "%d ranks, rank %d" % (nprocs, rank))
+                self.assertLessEqual(none["collectives"], dry["collectives"])
 
     def test_spray_adds_one_allreduce_per_acting_step_and_drying_none(self):
         acting = (LONG - SHORT) // SPRAY_EVERY

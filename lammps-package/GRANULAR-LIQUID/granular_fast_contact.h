@@ -92,19 +92,19 @@ namespace FastContact {
   }
 }    // namespace FastContact
 
-// the dry forces of one contact (PAIR: particle pair; else a flat or region wall);
-// updates the history as the generic path does. in.viscous: with the lubrication force of
-// a liquid bridge added after the friction limit, its torques with the dry law's lever arms
-// (the contact point), so that both share one cross product
-// always inlined: its one call per contact site keeps the result in registers (a call
-// writes it to memory and the caller reads it back in wider loads than the stores, which
-// stalls the store forwarding of x86 cores)
+// fast_contact_forces() is always inlined: at its one call per contact site the result then
+// stays in registers (a call writes it to memory and the caller reads it back in wider
+// loads than the stores, which stalls the store forwarding of x86 cores)
 #if defined(__GNUC__)
 #define GRANULAR_LIQUID_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define GRANULAR_LIQUID_ALWAYS_INLINE inline
 #endif
 
+// the dry forces of one contact (PAIR: particle pair; else a flat or region wall);
+// updates the history as the generic path does. in.viscous: with the lubrication force of
+// a liquid bridge added after the friction limit, its torques with the dry law's lever arms
+// (the contact point), so that both share one cross product
 template <bool PAIR>
 GRANULAR_LIQUID_ALWAYS_INLINE void
 fast_contact_forces(const FastContactLaw &law, const FastContactInput &in, FastContactResult &out)

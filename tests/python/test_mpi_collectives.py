@@ -57,33 +57,35 @@ class MpiCollectives(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def test_wet_step_adds_no_collective(self):
+    def against_dry(self, wet):
+        """(ranks, rank, counts per step of the run with this wet value, of the dry run) for
+        every rank of the 2- and 4-rank runs; wet 1: bridges, 2: granular/liquid without
+        liquid"""
         for nprocs in (2, 4):
             for rank in range(nprocs):
-                wet = self.per_step[nprocs, 1][rank]
-                dry = self.per_step[nprocs, 0][rank]
-                print("%d ranks, rank %d: collectives per step wet %.3f dry %.3f; messages per "
-                      "step wet %.2f dry %.2f; bytes per step wet %.0f dry %.0f" %
-                      (nprocs, rank, wet["collectives"], dry["collectives"], wet["messages"],
-                       dry["messages"], wet["message_bytes"], dry["message_bytes"]))
-                self.assertLessEqual(wet["collectives"], dry["collectives"],
-                                     "%d ranks, rank %d" % (nprocs, rank))
-                self.assertEqual(wet["allgather"] + wet["allgatherv"], 0.0)
+                yield nprocs, rank, self.per_step[nprocs, wet][rank], self.per_step[nprocs, 0][rank]
+
+    def test_wet_step_adds_no_collective(self):
+        for nprocs, rank, wet, dry in self.against_dry(1):
+            print("%d ranks, rank %d: collectives per step wet %.3f dry %.3f; messages per "
+                  "step wet %.2f dry %.2f; bytes per step wet %.0f dry %.0f" %
+                  (nprocs, rank, wet["collectives"], dry["collectives"], wet["messages"],
+                   dry["messages"], wet["message_bytes"], dry["message_bytes"]))
+            self.assertLessEqual(wet["collectives"], dry["collectives"],
+                                 "%d ranks, rank %d" % (nprocs, rank))
+            self.assertEqual(wet["allgather"] + wet["allgatherv"], 0.0)
 
     def test_pair_style_without_liquid_sends_what_the_dry_one_sends(self):
         # no type pair forms bridges: no rank can find an event, so the step has no event
         # exchange (its reverse communication would add a message per swap with another
         # rank, 2 or more per step); the two runs may reneighbor at other steps (their
         # trajectories differ in the last bits), hence the tolerance of 0.5 per step
-        for nprocs in (2, 4):
-            for rank in range(nprocs):
-                none = self.per_step[nprocs, 2][rank]
-                dry = self.per_step[nprocs, 0][rank]
-                print("%d ranks, rank %d: messages per step granular/liquid without liquid "
-                      "%.2f, granular %.2f" % (nprocs, rank, none["messages"], dry["messages"]))
-                self.assertLess(abs(none["messages"] - dry["messages"]), 0.5,
-                                "%d ranks, rank %d" % (nprocs, rank))
-                self.assertLessEqual(none["collectives"], dry["collectives"])
+        for nprocs, rank, none, dry in self.against_dry(2):
+            print("%d ranks, rank %d: messages per step granular/liquid without liquid %.2f, "
+                  "granular %.2f" % (nprocs, rank, none["messages"], dry["messages"]))
+            self.assertLess(abs(none["messages"] - dry["messages"]), 0.5,
+                            "%d ranks, rank %d" % (nprocs, rank))
+            self.assertLessEqual(none["collectives"], dry["collectives"])
 
     def test_spray_adds_one_allreduce_per_acting_step_and_drying_none(self):
         acting = (LONG - SHORT) // SPRAY_EVERY

@@ -92,9 +92,9 @@ namespace FastContact {
   }
 }    // namespace FastContact
 
-// fast_contact_forces() is always inlined: at its one call per contact site the result then
-// stays in registers (a call writes it to memory and the caller reads it back in wider
-// loads than the stores, which stalls the store forwarding of x86 cores)
+// fast_contact_forces() is always inlined, so that its result stays in registers where it is
+// called (a call writes it to memory and the caller reads it back in wider loads than the
+// stores, which stalls the store forwarding of x86 cores)
 #if defined(__GNUC__)
 #define GRANULAR_LIQUID_ALWAYS_INLINE inline __attribute__((always_inline))
 #else

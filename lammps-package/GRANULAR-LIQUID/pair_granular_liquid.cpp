@@ -748,6 +748,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       const double *liq = history + granular_history;
       const double vbridge = liq[0] + liq[1];
       const bool bridged = vbridge > 0.0;
+      // every setup computes the bridge's lubrication coefficients afresh (settings or radii
+      // may have changed), whichever path then uses them
+      if (!history_update && bridged && params_i[type[j]].viscosity > 0.0)
+        history[granular_history + SLOT_VISC_NORMAL] = 0.0;
       if (apart && !bridged) {
         touch[jj] = 0;
         for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
@@ -848,7 +852,6 @@ void PairGranularLiquid::compute(int eflag, int vflag)
             // the bridge's lubrication force joins the dry law's forces and torques
             const BridgeParams &bp = params_i[jtype];
             double *cache = history + granular_history + SLOT_VISC_NORMAL;
-            if (!history_update) cache[0] = 0.0;
             viscous_coefficients(bp, 0.0, vbridge, radi, radius[j], cache, in.visc_normal,
                                  in.visc_tangential);
             if (!bp.viscous_overlap) in.visc_normal = 0.0;
@@ -907,7 +910,6 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * unit[d];
         if (bp.viscosity > 0.0 && !viscous_done) {
           double *cache = history + granular_history + SLOT_VISC_NORMAL;
-          if (!history_update) cache[0] = 0.0;
           add_viscous_force(bp, i, j, radi, radius[j], unit, gap,
                             contact ? radsum - 1.0 / rinv : 0.0, vbridge, cache, fpair, torque[i],
                             (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
@@ -981,7 +983,8 @@ void PairGranularLiquid::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    per granular model: the inlined dry law if its sub-models are exactly those it covers
-   (granular_fast_contact_choice.h), else LAMMPS's GranularModel; reported once in the log
+   (granular_fast_contact_choice.h), else LAMMPS's GranularModel; reported once in the log.
+   With it, the run's flags of the force loop: any_viscous, any_wet
 ------------------------------------------------------------------------- */
 
 void PairGranularLiquid::choose_fast_contact()

@@ -125,7 +125,18 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
     dx[wallstyle] = (del1 < del2) ? del1 : -del2;
   };
 
-  // pass 1: bridges that form or rupture in this step (none during setup, as the pair style)
+  // which atoms touched or held a bridge at the end of the last step: read from the history
+  // in every setup and after reneighboring (atoms may have moved between ranks or been
+  // reordered); between those the force pass below keeps it up to date
+  if (!history_update || neighbor->ago == 0 || (int) wall_active.size() != nlocal) {
+    wall_active.resize(nlocal);
+    for (int i = 0; i < nlocal; i++)
+      wall_active[i] = history_one[i][dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
+  }
+  unsigned char *active = wall_active.data();
+
+  // pass 1: bridges that form or rupture in this step (none during setup, as the pair style).
+  // A bridge forms only in contact and a bridged atom was active in the last step
   if (wet && history_update) {
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
@@ -133,6 +144,7 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
       wall_vector(i, dx);
       const double r = fabs(dx[wallstyle]);
       const double gap = r - radius[i];
+      if (gap >= 0.0 && !active[i]) continue;
       double *liq = history_one[i] + dry_history;
       double n[3] = {0.0, 0.0, 0.0};
       n[wallstyle] = (dx[wallstyle] > 0.0) ? -1.0 : 1.0;
@@ -162,17 +174,16 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   model->omegaj = w0;
 
   // pass 2: forces
+  const int normal_axis = wallstyle;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *history = history_one[i];
     // apart (the test of check_contact) and neither touching nor bridged in the last step:
     // its history is already clear and nothing acts, so the model need not be set up; the
     // distance as wall_vector() gives it, kept local (no store to the model in between)
-    const double del1 = x[i][wallstyle] - wlo, del2 = whi - x[i][wallstyle];
+    const double del1 = x[i][normal_axis] - wlo, del2 = whi - x[i][normal_axis];
     const double dwall = (del1 < del2) ? del1 : -del2;
-    if (dwall * dwall >= radius[i] * radius[i] &&
-        history[dry_history + WallLiquidBridges::SLOT_TOUCH] == 0.0)
-      continue;
+    if (dwall * dwall >= radius[i] * radius[i] && !active[i]) continue;
+    double *history = history_one[i];
     wall_vector(i, model->dx);
     model->radi = radius[i];
     model->radj = 0.0;
@@ -183,10 +194,11 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
 
     const double meff = (fix_rigid && mass_rigid[i] > 0.0) ? mass_rigid[i] : rmass[i];
     double forces[3];
-    if (!liquid.contact_forces(model, contact, history_update, dry_history,
-                               fabs(model->dx[wallstyle]), meff, v[i], omega_atom[i], torque[i],
-                               radius[i], type[i], forces))
-      continue;
+    const bool acting = liquid.contact_forces(model, contact, history_update, dry_history,
+                                              fabs(model->dx[wallstyle]), meff, v[i], omega_atom[i],
+                                              torque[i], radius[i], type[i], forces);
+    active[i] = history[dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
+    if (!acting) continue;
     MathExtra::add3(f[i], forces, f[i]);
     if (peratom_flag)
       WallLiquidBridges::store_contact(array_atom[i], x[i], model, radius[i], forces, contact);

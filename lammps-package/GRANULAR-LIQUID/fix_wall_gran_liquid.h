@@ -20,6 +20,8 @@ FixStyle(wall/gran/liquid,FixWallGranLiquid);
 #include "liquid_holder.h"
 #include "wall_liquid_bridges.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
@@ -40,6 +42,9 @@ class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
  protected:
   WallLiquidBridges liquid;
   int dry_history;    // history values of the dry model; the liquid slots follow
+  // per owned atom (local index, valid until the next reneighboring): touching or bridged at
+  // the end of the last step, so that the scan of apart atoms need not read their history
+  std::vector<unsigned char> wall_active;
   void update_wall_image(double wlo, double whi);
 };
 

@@ -317,6 +317,47 @@ void AtomVecSphereLiquid::unpack_comm_vel(int n, int first, double *buf)
 }
 
 /* ----------------------------------------------------------------------
+   newton on: force and torque of a ghost in one record, in a plain loop (LAMMPS's generic
+   field loop visits the send list once per field: twice as many scattered accesses to the
+   owners' rows)
+------------------------------------------------------------------------- */
+
+int AtomVecSphereLiquid::pack_reverse(int n, int first, double *buf)
+{
+  double **f = atom->f;
+  double **torque = atom->torque;
+  int m = 0;
+  const int last = first + n;
+  for (int i = first; i < last; i++) {
+    buf[m++] = f[i][0];
+    buf[m++] = f[i][1];
+    buf[m++] = f[i][2];
+    buf[m++] = torque[i][0];
+    buf[m++] = torque[i][1];
+    buf[m++] = torque[i][2];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSphereLiquid::unpack_reverse(int n, int *list, double *buf)
+{
+  double **f = atom->f;
+  double **torque = atom->torque;
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    const int j = list[i];
+    f[j][0] += buf[m++];
+    f[j][1] += buf[m++];
+    f[j][2] += buf[m++];
+    torque[j][0] += buf[m++];
+    torque[j][1] += buf[m++];
+    torque[j][2] += buf[m++];
+  }
+}
+
+/* ----------------------------------------------------------------------
    copy atom i to j; delflag = 1: j leaves this rank. Unless j was just packed for
    migration, it leaves the simulation (delete_atoms, fix evaporate, change_box, ...)
 ------------------------------------------------------------------------- */

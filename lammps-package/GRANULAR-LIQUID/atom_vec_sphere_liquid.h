@@ -56,6 +56,8 @@ class AtomVecSphereLiquid : public AtomVecSphere {
   // (else LAMMPS's generic field loop)
   int pack_comm_vel(int, int *, double *, int, int *) override;
   void unpack_comm_vel(int, int, double *) override;
+  int pack_reverse(int, int, double *) override;
+  void unpack_reverse(int, int *, double *) override;
   void copy(int, int, int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(double *) override;

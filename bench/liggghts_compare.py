@@ -10,10 +10,12 @@ then each runs, with interleaved repetitions, the variants
     ours dry_fast     granular/liquid without liquid, fix wall/gran/liquid ... liquid none
     ours wet          granular/liquid, 5 wt.% water on the filler (film model), fast path
     ours wet_generic  the same with fast_contact no (generic GranularModel in pair and wall)
+    ours wet_newton   ours wet with newton on (pair forces of ghosts sent back to their
+                      owners; LIGGGHTS needs newton off)
     liggghts dry      pair gran model hertz tangential history, fix wall/gran
     liggghts wet      the same + cohesion easo/capillary/viscous (viscosity 0)
 
-on 1 and 2 MPI ranks, newton off. Laws: Hertz (E = 5.4e8 Pa, nu = 0.25), coefficient of
+on 1 and 2 MPI ranks, newton off (but wet_newton). Laws: Hertz (E = 5.4e8 Pa, nu = 0.25), coefficient of
 restitution 0.6, Coulomb friction 0.5 with Mindlin stiffness, no rolling resistance (the
 codes model it differently); water: gamma = 0.0728 N/m, contact angle 0 (filler) and 60 deg
 (additive), liquid volume 0.125 x particle volume on the filler, none on the additive,
@@ -65,7 +67,7 @@ sys.path.insert(0, HERE)
 import run_benchmarks as rb  # noqa: E402
 
 DECKS = rb.DECKS
-OURS = ("dry", "dry_fast", "wet", "wet_generic")
+OURS = ("dry", "dry_fast", "wet", "wet_generic", "wet_newton")
 THEIRS = ("dry", "wet")
 GAMMA = 0.0728
 THETA = {1: 0.0, 2: math.radians(60.0)}
@@ -432,7 +434,8 @@ def main(argv=None):
         args.nsettle = case["nsettle"]
     if args.variants is None:
         args.variants = DRUM_VARIANTS if args.case == "drum" else \
-            "ours:dry,ours:dry_fast,ours:wet,ours:wet_generic,liggghts:dry,liggghts:wet"
+            "ours:dry,ours:dry_fast,ours:wet,ours:wet_generic,ours:wet_newton,liggghts:dry," \
+            "liggghts:wet"
     mesh = None
     DRUM["rings"] = args.mesh_rings
     if args.case == "bed":
@@ -565,7 +568,7 @@ def markdown(results):
     case = CASES[meta.get("case", "bed")]
     out = ["# Side-by-side with LIGGGHTS: %s" % case["title"], "",
            "%s; this package at %s; %d interleaved repetitions of %d timed steps (dt = %s s, "
-           "%d untimed before), newton off; %s; load average %.1f at the start, %.1f at the "
+           "%d untimed before), newton off (ours wet_newton: on); %s; load average %.1f at the start, %.1f at the "
            "end; %.0f s." % (meta["liggghts"], meta["git_head"], meta["reps"], meta["steps"],
                              case["dt"], meta["warm"], meta["cpu"], meta["load_start"][0],
                              meta["load_end"][0], meta["elapsed_s"]), "",
@@ -618,6 +621,8 @@ def markdown(results):
 
     for label, a, b in (("ours wet / LIGGGHTS dry (goal <= 1.0)", ("ours", "wet"),
                          ("liggghts", "dry")),
+                        ("ours wet, newton on / LIGGGHTS dry (newton off)",
+                         ("ours", "wet_newton"), ("liggghts", "dry")),
                         ("ours wet / LIGGGHTS wet (goal <= 0.74)", ("ours", "wet"),
                          ("liggghts", "wet")),
                         ("ours dry (LAMMPS granular) / LIGGGHTS dry", ("ours", "dry"),
@@ -628,6 +633,23 @@ def markdown(results):
                          ("ours", "wet_generic")),
                         ("LIGGGHTS wet / LIGGGHTS dry", ("liggghts", "wet"), ("liggghts", "dry"))):
         out.append("| %s | %s | %s |" % ((label,) + tuple(ratio(a, b))))
+    # per repetition: the runs of one repetition follow each other, so a change of the
+    # machine's speed between repetitions cancels in their ratio
+    def paired(a, b, nprocs):
+        ra = [r for r in rows if (r["code"], r["variant"], r["nprocs"]) == (*a, nprocs)]
+        rb_ = [r for r in rows if (r["code"], r["variant"], r["nprocs"]) == (*b, nprocs)]
+        if not ra or not rb_:
+            return "-"
+        per = [x["loop_time"] / y["loop_time"] for x, y in zip(ra[0]["raw"], rb_[0]["raw"])]
+        return "%.2f [%.2f - %.2f]" % (statistics.median(per), min(per), max(per))
+
+    goal_rows = [("ours wet / LIGGGHTS dry", ("ours", "wet"), ("liggghts", "dry")),
+                 ("ours wet, newton on / LIGGGHTS dry", ("ours", "wet_newton"),
+                  ("liggghts", "dry"))]
+    out += ["", "Paired ratios (wall clock, per repetition): median [min - max]", "",
+            "| ratio | 1 rank | 2 ranks |", "|---|---|---|"]
+    for label, a, b in goal_rows:
+        out.append("| %s | %s | %s |" % (label, paired(a, b, 1), paired(a, b, 2)))
     speedup = []
     for code, variant in (("ours", "wet"), ("liggghts", "wet"), ("ours", "dry"),
                           ("liggghts", "dry")):

@@ -15,11 +15,11 @@ then each runs, with interleaved repetitions, the variants
     liggghts dry      pair gran model hertz tangential history, fix wall/gran
     liggghts wet      the same + cohesion easo/capillary/viscous (viscosity 0)
 
-on 1 and 2 MPI ranks, newton off (but wet_newton). Laws: Hertz (E = 5.4e8 Pa, nu = 0.25), coefficient of
-restitution 0.6, Coulomb friction 0.5 with Mindlin stiffness, no rolling resistance (the
-codes model it differently); water: gamma = 0.0728 N/m, contact angle 0 (filler) and 60 deg
-(additive), liquid volume 0.125 x particle volume on the filler, none on the additive,
-Lian rupture distance; the wall is dry in both.
+on 1 and 2 MPI ranks, newton off (ours wet_newton: on). Laws: Hertz (E = 5.4e8 Pa,
+nu = 0.25), coefficient of restitution 0.6, Coulomb friction 0.5 with Mindlin stiffness,
+no rolling resistance (the codes model it differently); water: gamma = 0.0728 N/m,
+contact angle 0 (filler) and 60 deg (additive), liquid volume 0.125 x particle volume on
+the filler, none on the additive, Lian rupture distance; the wall is dry in both.
 
 Per run: the loop time of the timed steps (wall clock, from the log) and the CPU time of
 the timed steps (user + system time of the launcher and its ranks, minus that of the same
@@ -568,10 +568,11 @@ def markdown(results):
     case = CASES[meta.get("case", "bed")]
     out = ["# Side-by-side with LIGGGHTS: %s" % case["title"], "",
            "%s; this package at %s; %d interleaved repetitions of %d timed steps (dt = %s s, "
-           "%d untimed before), newton off (ours wet_newton: on); %s; load average %.1f at the start, %.1f at the "
-           "end; %.0f s." % (meta["liggghts"], meta["git_head"], meta["reps"], meta["steps"],
-                             case["dt"], meta["warm"], meta["cpu"], meta["load_start"][0],
-                             meta["load_end"][0], meta["elapsed_s"]), "",
+           "%d untimed before), newton off (ours wet_newton: on); %s; load average %.1f at "
+           "the start, %.1f at the end; %.0f s." % (
+               meta["liggghts"], meta["git_head"], meta["reps"], meta["steps"], case["dt"],
+               meta["warm"], meta["cpu"], meta["load_start"][0], meta["load_end"][0],
+               meta["elapsed_s"]), "",
            "| code | variant | ranks | us / particle-step, wall [min - max] | "
            "us / particle-step, CPU [min - max] | instructions / particle-step | Pair s | "
            "Modify s | contacts | bridges | wet pairs within rupture (touching) | "
@@ -603,11 +604,15 @@ def markdown(results):
     out += ["", "Ratios of the medians (wall clock; CPU time in brackets):", "",
             "| ratio | 1 rank | 2 ranks |", "|---|---|---|"]
 
-    def get(code, variant, nprocs, key):
+    def find_row(code, variant, nprocs):
         for r in rows:
             if (r["code"], r["variant"], r["nprocs"]) == (code, variant, nprocs):
-                return r[key]["median"]
+                return r
         return None
+
+    def get(code, variant, nprocs, key):
+        r = find_row(code, variant, nprocs)
+        return r[key]["median"] if r else None
 
     def ratio(a, b):
         cells = []
@@ -636,11 +641,10 @@ def markdown(results):
     # per repetition: the runs of one repetition follow each other, so a change of the
     # machine's speed between repetitions cancels in their ratio
     def paired(a, b, nprocs):
-        ra = [r for r in rows if (r["code"], r["variant"], r["nprocs"]) == (*a, nprocs)]
-        rb_ = [r for r in rows if (r["code"], r["variant"], r["nprocs"]) == (*b, nprocs)]
-        if not ra or not rb_:
+        row_a, row_b = find_row(*a, nprocs), find_row(*b, nprocs)
+        if not row_a or not row_b:
             return "-"
-        per = [x["loop_time"] / y["loop_time"] for x, y in zip(ra[0]["raw"], rb_[0]["raw"])]
+        per = [x["loop_time"] / y["loop_time"] for x, y in zip(row_a["raw"], row_b["raw"])]
         return "%.2f [%.2f - %.2f]" % (statistics.median(per), min(per), max(per))
 
     goal_rows = [("ours wet / LIGGGHTS dry", ("ours", "wet"), ("liggghts", "dry")),

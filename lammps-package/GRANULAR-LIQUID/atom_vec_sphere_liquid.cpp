@@ -324,7 +324,7 @@ void AtomVecSphereLiquid::unpack_comm_vel(int n, int first, double *buf)
 
 int AtomVecSphereLiquid::pack_reverse(int n, int first, double *buf)
 {
-  double **f = atom->f;
+  // f and omega are members of the atom style, torque is not
   double **torque = atom->torque;
   int m = 0;
   const int last = first + n;
@@ -343,7 +343,6 @@ int AtomVecSphereLiquid::pack_reverse(int n, int first, double *buf)
 
 void AtomVecSphereLiquid::unpack_reverse(int n, int *list, double *buf)
 {
-  double **f = atom->f;
   double **torque = atom->torque;
   int m = 0;
   for (int i = 0; i < n; i++) {

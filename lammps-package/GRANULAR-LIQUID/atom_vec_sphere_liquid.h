@@ -56,6 +56,7 @@ class AtomVecSphereLiquid : public AtomVecSphere {
   // (else LAMMPS's generic field loop)
   int pack_comm_vel(int, int *, double *, int, int *) override;
   void unpack_comm_vel(int, int, double *) override;
+  // newton on: force and torque of each ghost in one record
   int pack_reverse(int, int, double *) override;
   void unpack_reverse(int, int *, double *) override;
   void copy(int, int, int) override;

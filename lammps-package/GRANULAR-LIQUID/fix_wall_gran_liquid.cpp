@@ -128,10 +128,12 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   // which atoms touched or held a bridge at the end of the last step: read from the history
   // in every setup and after reneighboring (atoms may have moved between ranks or been
   // reordered); between those the force pass below keeps it up to date
+  auto touch_flag = [&](int i) {
+    return history_one[i][dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
+  };
   if (!history_update || neighbor->ago == 0 || (int) wall_active.size() != nlocal) {
     wall_active.resize(nlocal);
-    for (int i = 0; i < nlocal; i++)
-      wall_active[i] = history_one[i][dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
+    for (int i = 0; i < nlocal; i++) wall_active[i] = touch_flag(i);
   }
   unsigned char *active = wall_active.data();
 
@@ -174,13 +176,12 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   model->omegaj = w0;
 
   // pass 2: forces
-  const int normal_axis = wallstyle;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     // apart (the test of check_contact) and neither touching nor bridged in the last step:
     // its history is already clear and nothing acts, so the model need not be set up; the
     // distance as wall_vector() gives it, kept local (no store to the model in between)
-    const double del1 = x[i][normal_axis] - wlo, del2 = whi - x[i][normal_axis];
+    const double del1 = x[i][wallstyle] - wlo, del2 = whi - x[i][wallstyle];
     const double dwall = (del1 < del2) ? del1 : -del2;
     if (dwall * dwall >= radius[i] * radius[i] && !active[i]) continue;
     double *history = history_one[i];
@@ -188,7 +189,7 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
     model->radi = radius[i];
     model->radj = 0.0;
     model->i = i;
-    model->touch = history[dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
+    model->touch = touch_flag(i);
     model->history = history;
     const bool contact = model->check_contact();
 
@@ -197,7 +198,7 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
     const bool acting = liquid.contact_forces(model, contact, history_update, dry_history,
                                               fabs(model->dx[wallstyle]), meff, v[i], omega_atom[i],
                                               torque[i], radius[i], type[i], forces);
-    active[i] = history[dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
+    active[i] = touch_flag(i);
     if (!acting) continue;
     MathExtra::add3(f[i], forces, f[i]);
     if (peratom_flag)

@@ -708,11 +708,15 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     new_contacts.clear();
   }
 
-  double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
+  ForcePass pass;
+  pass.history_update = history_update;
   // the counts of pvector: compute pair reads them only in steps that tally energy (it
   // stops with an error otherwise), so the other steps need not count
-  const bool tally_bridges = eflag_global != 0;
-  const bool viscous_pairs = any_viscous;
+  pass.tally_bridges = eflag_global != 0;
+  pass.viscous_pairs = any_viscous;
+  // the inlined common case needs the atoms' own masses and a step's history update
+  const bool common_case_allowed = history_update && !fix_rigid;
+  const double dt = update->dt;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -721,6 +725,9 @@ void PairGranularLiquid::compute(int eflag, int vflag)
     double *allhistory = firsthistory[i];
     // held in registers: the stores to f and torque below would make the compiler reload them
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const double mass_i = rmass[i];
+    const tagint tag_i = tag[i];
+    const bool frozen_i = (mask[i] & freeze_group_bit) != 0;
 
     const int cend = candidate_start[ii + 1];
     for (int c = candidate_start[ii]; c < cend; c++) {
@@ -743,189 +750,60 @@ void PairGranularLiquid::compute(int eflag, int vflag)
         if (!apart || touch[jj] || c + 1 == cend) break;
       }
       if (apart && !touch[jj]) continue;
-      const double factor_lj = special_lj[sbmask(candidates[2 * c + 1])];
-      double *history = &allhistory[size_history * jj];
-      const double *liq = history + granular_history;
-      const double vbridge = liq[0] + liq[1];
-      const bool bridged = vbridge > 0.0;
-      // every setup computes the bridge's lubrication coefficients afresh (settings or radii
-      // may have changed), whichever path then uses them
-      if (!history_update && bridged && params_i[type[j]].viscosity > 0.0)
-        history[granular_history + SLOT_VISC_NORMAL] = 0.0;
-      if (apart && !bridged) {
-        touch[jj] = 0;
-        for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
-        continue;
-      }
-      // events: touching and already touching in the last step neither forms nor ruptures
-      if (history_update && (apart || !touch[jj]) && params_i[type[j]].wet) {
-        if (!apart && !bridged) {
-          // a new contact: its bridge forms in the events below (decided by the master copy)
-          new_contacts.push_back(ii);
-          new_contacts.push_back(jj);
-          if (is_master_copy(i, j)) {
-            const bool i_is_lo = tag[i] < tag[j];
-            attach_event(FORMATION, i, j, sqrt(rsq), delx, dely, delz, radius[i_is_lo ? i : j],
-                         radius[i_is_lo ? j : i]);
-          }
-        } else if (apart) {
-          const double r = sqrt(rsq);
-          const double gap = r - radsum;
-          const double s_rupture = liq[SLOT_RUPTURE];
-          const double s_cutoff = sqrt(cutsq[itype][type[j]]) - radsum;
-          if (gap >= s_rupture || gap >= s_cutoff) {
-            if (is_master_copy(i, j)) {
-              const double v_lo = liq[SLOT_SHARE_LO];
-              // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
-              const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
-              attach_event(RUPTURE + 2.0 * clipped, i, j, r, delx, dely, delz, v_lo,
-                           vbridge - v_lo);
-            }
-            // ruptured: no force in this step; the event clears the history of every copy
-            continue;
-          }
-        }
-      }
       const int jtype = type[j];
       const int model_index = types_indices[itype][jtype];
-      GranularModel *model = models_list[model_index];
-
-      const bool fast_law = model_is_fast[model_index] != 0;
-      bool contact = !apart;    // the test of the normal models the fast path covers
-      if (!fast_law) {
-        model->xi = x[i];
-        model->xj = x[j];
-        model->radi = radius[i];
-        model->radj = radius[j];
-        model->i = i;
-        model->j = j;
-        model->itype = itype;
-        model->jtype = jtype;
-        model->touch = touch[jj];
-        contact = model->check_contact();
+      double *history = &allhistory[size_history * jj];
+      const double *liq = history + granular_history;
+      const bool bridged = liq[SLOT_LO] + liq[SLOT_HI] > 0.0;
+      // the common case inlined: touching now and in the last step (no bridge event), an
+      // inlined dry law and no lubrication force; everything else in compute_general_pair()
+      if (!common_case_allowed || apart || !touch[jj] || !model_is_fast[model_index] ||
+          (bridged && params_i[jtype].viscosity > 0.0)) {
+        compute_general_pair(pass, ii, c, delx, dely, delz, rsq, radsum, apart);
+        continue;
       }
-
-      double fpair[3] = {0.0, 0.0, 0.0};
-      double dx[3];
-      double rinv;
-      // the inlined law's result; viscous_done: it holds the bridge's viscous force too
+      const double factor_lj = special_lj[sbmask(candidates[2 * c + 1])];
+      const double mj = rmass[j];
+      double meff = mass_i * mj / (mass_i + mj);
+      if (frozen_i) meff = mj;
+      if (mask[j] & freeze_group_bit) meff = mass_i;
+      double dx[3] = {delx, dely, delz};
+      GranularLiquid::FastContactInput in;
+      in.dx = dx;
+      in.r = sqrt(rsq);
+      in.radi = radi;
+      in.radj = radius[j];
+      in.radsum = radsum;
+      in.reff = radi * radius[j] / radsum;
+      in.vi = v[i];
+      in.vj = v[j];
+      in.omegai = omega[i];
+      in.omegaj = omega[j];
+      in.meff = meff;
+      in.dt = dt;
+      in.history_update = true;
+      in.history = history;
       GranularLiquid::FastContactResult fast;
-      bool viscous_done = false;
-      // the dry contact: as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026), effective mass,
-      // model call, torques and forces, with the inlined law where chosen
-      if (contact) {
-        // during setup a new contact is not marked, so that its bridge forms in the first step
-        if (history_update || bridged) touch[jj] = 1;
-        double mi = rmass[i], mj = rmass[j];
-        if (fix_rigid) {
-          if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
-          if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
-        }
-        double meff = mi * mj / (mi + mj);
-        if (mask[i] & freeze_group_bit) meff = mj;
-        if (mask[j] & freeze_group_bit) meff = mi;
-        // the torques in locals, copied from either path: a pointer to one or the other
-        // would keep the inlined law's results in memory
-        double torque_on_i[3], torque_on_j[3];
-        if (fast_law) {
-          // the same law inlined (granular_fast_contact.h): no virtual calls, no copies
-          dx[0] = delx;
-          dx[1] = dely;
-          dx[2] = delz;
-          GranularLiquid::FastContactInput in;
-          in.dx = dx;
-          in.r = sqrt(rsq);
-          in.radi = radius[i];
-          in.radj = radius[j];
-          in.radsum = radsum;
-          in.reff = radius[i] * radius[j] / radsum;
-          in.vi = v[i];
-          in.vj = v[j];
-          in.omegai = omega[i];
-          in.omegaj = omega[j];
-          in.meff = meff;
-          in.dt = model->dt;
-          in.history_update = history_update;
-          in.history = history;
-          in.viscous = viscous_pairs && bridged && params_i[jtype].viscosity > 0.0;
-          if (in.viscous) {
-            // the bridge's lubrication force joins the dry law's forces and torques
-            const BridgeParams &bp = params_i[jtype];
-            double *cache = history + granular_history + SLOT_VISC_NORMAL;
-            viscous_coefficients(bp, 0.0, vbridge, radi, radius[j], cache, in.visc_normal,
-                                 in.visc_tangential);
-            if (!bp.viscous_overlap) in.visc_normal = 0.0;
-            viscous_done = true;
-          }
-          GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
-          for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
-          rinv = 1.0 / in.r;
-          for (int d = 0; d < 3; ++d) {
-            torque_on_i[d] = fast.torque_i[d];
-            torque_on_j[d] = fast.torque_j[d];
-          }
-        } else {
-          model->meff = meff;
-          model->vi = v[i];
-          model->vj = v[j];
-          model->omegai = omega[i];
-          model->omegaj = omega[j];
-          model->history = history;
-          model->calculate_forces();
-          for (int d = 0; d < 3; ++d) {
-            fpair[d] = model->forces[d];
-            dx[d] = model->dx[d];
-          }
-          rinv = model->rinv;
-          for (int d = 0; d < 3; ++d) {
-            torque_on_i[d] = model->torquesi[d];
-            torque_on_j[d] = model->torquesj[d];
-          }
-        }
-        for (int d = 0; d < 3; ++d) torque[i][d] += factor_lj * torque_on_i[d];
-        if (newton_pair || j < nlocal)
-          for (int d = 0; d < 3; ++d) torque[j][d] += factor_lj * torque_on_j[d];
-      } else {
-        // apart: the dry law does not act, its history starts afresh at the next contact
-        for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
-        if (!bridged) {
-          touch[jj] = 0;
-          continue;
-        }
-        touch[jj] = 1;
-        for (int d = 0; d < 3; ++d) dx[d] = x[i][d] - x[j][d];
-        rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
-      }
-
+      GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
+      double fpair[3] = {fast.forces[0], fast.forces[1], fast.forces[2]};
+      for (int d = 0; d < 3; ++d) torque[i][d] += factor_lj * fast.torque_i[d];
+      if (newton_pair || j < nlocal)
+        for (int d = 0; d < 3; ++d) torque[j][d] += factor_lj * fast.torque_j[d];
       if (bridged) {
-        const BridgeParams &bp = params_i[jtype];
-        const double gap = contact ? 0.0 : 1.0 / rinv - radius[i] - radius[j];
-        bool outside = liq[SLOT_OUTSIDE] > 0.0;
-        const double fcap = contact
-            ? liq[SLOT_FORCE_CONTACT]
-            : capillary_force(itype, jtype, gap, vbridge, radius[i], radius[j], outside);
-        // attractive, along the line of centres (unit: from j to i, shared with the viscous
-        // force)
+        // the capillary force at contact, attractive along the line of centres
+        const double rinv = 1.0 / in.r;
+        const double fcap = liq[SLOT_FORCE_CONTACT];
         const double unit[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
         for (int d = 0; d < 3; ++d) fpair[d] -= fcap * unit[d];
-        if (bp.viscosity > 0.0 && !viscous_done) {
-          double *cache = history + granular_history + SLOT_VISC_NORMAL;
-          add_viscous_force(bp, i, j, radi, radius[j], unit, gap,
-                            contact ? radsum - 1.0 / rinv : 0.0, vbridge, cache, fpair, torque[i],
-                            (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
-                            contact && !bp.viscous_overlap);
-        }
-        // where the partner is, should it leave the simulation before the next step
-        const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
+        const double sign = (tag_i < tag[j]) ? -rinv : rinv;
         double *n_lo_hi = history + granular_history + SLOT_NX;
         for (int d = 0; d < 3; ++d) n_lo_hi[d] = sign * dx[d];
-        if (tally_bridges && is_master_copy(i, j)) {
-          nbridges += 1.0;
-          vbridges += vbridge;
-          if (outside) noutside += 1.0;
+        if (pass.tally_bridges && is_master_copy(i, j)) {
+          pass.nbridges += 1.0;
+          pass.vbridges += liq[SLOT_LO] + liq[SLOT_HI];
+          if (liq[SLOT_OUTSIDE] > 0.0) pass.noutside += 1.0;
         }
       }
-
       apply_pair_force(i, j, factor_lj, fpair, dx);
     }
   }
@@ -960,25 +838,246 @@ void PairGranularLiquid::compute(int eflag, int vflag)
                           factor_lj, !bp.viscous_overlap);
       const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
       for (int d = 0; d < 3; ++d) liq[SLOT_NX + d] = sign * dx[d];
-      if (tally_bridges && is_master_copy(i, j)) {
-        nbridges += 1.0;
-        vbridges += vbridge;
-        if (liq[SLOT_OUTSIDE] > 0.0) noutside += 1.0;
+      if (pass.tally_bridges && is_master_copy(i, j)) {
+        pass.nbridges += 1.0;
+        pass.vbridges += vbridge;
+        if (liq[SLOT_OUTSIDE] > 0.0) pass.noutside += 1.0;
       }
       apply_pair_force(i, j, factor_lj, fpair, dx);
     }
   }
 
   // pvector is summed over ranks by compute pair: every value is this rank's part
-  if (tally_bridges) {
-    pvector[NBRIDGES] = nbridges;
-    pvector[VBRIDGES] = vbridges;
-    pvector[NOUTSIDE] = noutside;
+  if (pass.tally_bridges) {
+    pvector[NBRIDGES] = pass.nbridges;
+    pvector[VBRIDGES] = pass.vbridges;
+    pvector[NOUTSIDE] = pass.noutside;
   }
   pvector[NFORMED] = ledger->local(FixLiquidLedger::BRIDGES_FORMED);
   pvector[NRUPTURED] = ledger->local(FixLiquidLedger::BRIDGES_RUPTURED);
   pvector[NCLIPPED] = ledger->local(FixLiquidLedger::BRIDGES_CLIPPED);
   pvector[NRELEASED] = event_engine.released();
+}
+
+/* ----------------------------------------------------------------------
+   one candidate pair of the force pass, in every case that the inlined common case of
+   compute() does not cover: bridge events (formation, rupture), bridges of apart pairs, the
+   generic GranularModel, lubrication forces, rigid bodies, the setup's force computation.
+   A function of its own, so that the compiler keeps the common case's values in registers
+   (ii, c): the atom's index in the neighbor list and the candidate; del, rsq, radsum and
+   apart as the caller found them
+------------------------------------------------------------------------- */
+
+void PairGranularLiquid::compute_general_pair(ForcePass &pass, int ii, int c, double delx,
+                                              double dely, double delz, double rsq, double radsum,
+                                              bool apart)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  double *special_lj = force->special_lj;
+  const int *candidates = candidate_jj.data();
+
+  const int i = list->ilist[ii];
+  const int itype = type[i];
+  const BridgeParams *params_i = params[itype];
+  int *touch = fix_history->firstflag[i];
+  double *allhistory = fix_history->firstvalue[i];
+  const double radi = radius[i];
+  const int jj = candidates[2 * c];
+  const int j = candidates[2 * c + 1] & NEIGHMASK;
+
+  const double factor_lj = special_lj[sbmask(candidates[2 * c + 1])];
+  double *history = &allhistory[size_history * jj];
+  const double *liq = history + granular_history;
+  const double vbridge = liq[0] + liq[1];
+  const bool bridged = vbridge > 0.0;
+  // every setup computes the bridge's lubrication coefficients afresh (settings or radii
+  // may have changed), whichever path then uses them
+  if (!pass.history_update && bridged && params_i[type[j]].viscosity > 0.0)
+    history[granular_history + SLOT_VISC_NORMAL] = 0.0;
+  if (apart && !bridged) {
+    touch[jj] = 0;
+    for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
+    return;
+  }
+  // events: touching and already touching in the last step neither forms nor ruptures
+  if (pass.history_update && (apart || !touch[jj]) && params_i[type[j]].wet) {
+    if (!apart && !bridged) {
+      // a new contact: its bridge forms in the events below (decided by the master copy)
+      new_contacts.push_back(ii);
+      new_contacts.push_back(jj);
+      if (is_master_copy(i, j)) {
+        const bool i_is_lo = tag[i] < tag[j];
+        attach_event(FORMATION, i, j, sqrt(rsq), delx, dely, delz, radius[i_is_lo ? i : j],
+                     radius[i_is_lo ? j : i]);
+      }
+    } else if (apart) {
+      const double r = sqrt(rsq);
+      const double gap = r - radsum;
+      const double s_rupture = liq[SLOT_RUPTURE];
+      const double s_cutoff = sqrt(cutsq[itype][type[j]]) - radsum;
+      if (gap >= s_rupture || gap >= s_cutoff) {
+        if (is_master_copy(i, j)) {
+          const double v_lo = liq[SLOT_SHARE_LO];
+          // a bridge that outlives the neighbor cutoff is ruptured at the cutoff: counted
+          const double clipped = (gap < s_rupture) ? 1.0 : 0.0;
+          attach_event(RUPTURE + 2.0 * clipped, i, j, r, delx, dely, delz, v_lo, vbridge - v_lo);
+        }
+        // ruptured: no force in this step; the event clears the history of every copy
+        return;
+      }
+    }
+  }
+  const int jtype = type[j];
+  const int model_index = types_indices[itype][jtype];
+  GranularModel *model = models_list[model_index];
+
+  const bool fast_law = model_is_fast[model_index] != 0;
+  bool contact = !apart;    // the test of the normal models the fast path covers
+  if (!fast_law) {
+    model->xi = x[i];
+    model->xj = x[j];
+    model->radi = radius[i];
+    model->radj = radius[j];
+    model->i = i;
+    model->j = j;
+    model->itype = itype;
+    model->jtype = jtype;
+    model->touch = touch[jj];
+    contact = model->check_contact();
+  }
+
+  double fpair[3] = {0.0, 0.0, 0.0};
+  double dx[3];
+  double rinv;
+  // the inlined law's result; viscous_done: it holds the bridge's viscous force too
+  GranularLiquid::FastContactResult fast;
+  bool viscous_done = false;
+  // the dry contact: as LAMMPS PairGranular::compute() (LAMMPS 4 Jul 2026), effective mass,
+  // model call, torques and forces, with the inlined law where chosen
+  if (contact) {
+    // during setup a new contact is not marked, so that its bridge forms in the first step
+    if (pass.history_update || bridged) touch[jj] = 1;
+    double mi = rmass[i], mj = rmass[j];
+    if (fix_rigid) {
+      if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+      if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+    }
+    double meff = mi * mj / (mi + mj);
+    if (mask[i] & freeze_group_bit) meff = mj;
+    if (mask[j] & freeze_group_bit) meff = mi;
+    // the torques in locals, copied from either path: a pointer to one or the other
+    // would keep the inlined law's results in memory
+    double torque_on_i[3], torque_on_j[3];
+    if (fast_law) {
+      // the same law inlined (granular_fast_contact.h): no virtual calls, no copies
+      dx[0] = delx;
+      dx[1] = dely;
+      dx[2] = delz;
+      GranularLiquid::FastContactInput in;
+      in.dx = dx;
+      in.r = sqrt(rsq);
+      in.radi = radius[i];
+      in.radj = radius[j];
+      in.radsum = radsum;
+      in.reff = radius[i] * radius[j] / radsum;
+      in.vi = v[i];
+      in.vj = v[j];
+      in.omegai = omega[i];
+      in.omegaj = omega[j];
+      in.meff = meff;
+      in.dt = model->dt;
+      in.history_update = pass.history_update;
+      in.history = history;
+      in.viscous = pass.viscous_pairs && bridged && params_i[jtype].viscosity > 0.0;
+      if (in.viscous) {
+        // the bridge's lubrication force joins the dry law's forces and torques
+        const BridgeParams &bp = params_i[jtype];
+        double *cache = history + granular_history + SLOT_VISC_NORMAL;
+        viscous_coefficients(bp, 0.0, vbridge, radi, radius[j], cache, in.visc_normal,
+                             in.visc_tangential);
+        if (!bp.viscous_overlap) in.visc_normal = 0.0;
+        viscous_done = true;
+      }
+      GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
+      for (int d = 0; d < 3; ++d) fpair[d] = fast.forces[d];
+      rinv = 1.0 / in.r;
+      for (int d = 0; d < 3; ++d) {
+        torque_on_i[d] = fast.torque_i[d];
+        torque_on_j[d] = fast.torque_j[d];
+      }
+    } else {
+      model->meff = meff;
+      model->vi = v[i];
+      model->vj = v[j];
+      model->omegai = omega[i];
+      model->omegaj = omega[j];
+      model->history = history;
+      model->calculate_forces();
+      for (int d = 0; d < 3; ++d) {
+        fpair[d] = model->forces[d];
+        dx[d] = model->dx[d];
+      }
+      rinv = model->rinv;
+      for (int d = 0; d < 3; ++d) {
+        torque_on_i[d] = model->torquesi[d];
+        torque_on_j[d] = model->torquesj[d];
+      }
+    }
+    for (int d = 0; d < 3; ++d) torque[i][d] += factor_lj * torque_on_i[d];
+    if (newton_pair || j < nlocal)
+      for (int d = 0; d < 3; ++d) torque[j][d] += factor_lj * torque_on_j[d];
+  } else {
+    // apart: the dry law does not act, its history starts afresh at the next contact
+    for (int k = 0; k < granular_history; ++k) history[k] = 0.0;
+    if (!bridged) {
+      touch[jj] = 0;
+      return;
+    }
+    touch[jj] = 1;
+    for (int d = 0; d < 3; ++d) dx[d] = x[i][d] - x[j][d];
+    rinv = 1.0 / sqrt(MathExtra::lensq3(dx));
+  }
+
+  if (bridged) {
+    const BridgeParams &bp = params_i[jtype];
+    const double gap = contact ? 0.0 : 1.0 / rinv - radius[i] - radius[j];
+    bool outside = liq[SLOT_OUTSIDE] > 0.0;
+    const double fcap = contact
+        ? liq[SLOT_FORCE_CONTACT]
+        : capillary_force(itype, jtype, gap, vbridge, radius[i], radius[j], outside);
+    // attractive, along the line of centres (unit: from j to i, shared with the viscous
+    // force)
+    const double unit[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+    for (int d = 0; d < 3; ++d) fpair[d] -= fcap * unit[d];
+    if (bp.viscosity > 0.0 && !viscous_done) {
+      double *cache = history + granular_history + SLOT_VISC_NORMAL;
+      add_viscous_force(bp, i, j, radi, radius[j], unit, gap, contact ? radsum - 1.0 / rinv : 0.0,
+                        vbridge, cache, fpair, torque[i],
+                        (newton_pair || j < nlocal) ? torque[j] : nullptr, factor_lj,
+                        contact && !bp.viscous_overlap);
+    }
+    // where the partner is, should it leave the simulation before the next step
+    const double sign = (tag[i] < tag[j]) ? -rinv : rinv;
+    double *n_lo_hi = history + granular_history + SLOT_NX;
+    for (int d = 0; d < 3; ++d) n_lo_hi[d] = sign * dx[d];
+    if (pass.tally_bridges && is_master_copy(i, j)) {
+      pass.nbridges += 1.0;
+      pass.vbridges += vbridge;
+      if (outside) pass.noutside += 1.0;
+    }
+  }
+
+  apply_pair_force(i, j, factor_lj, fpair, dx);
 }
 
 /* ----------------------------------------------------------------------

@@ -228,6 +228,13 @@ class PairGranularLiquid : public PairGranular, public LiquidHolder {
   // form, whose force is added after the events
   std::vector<int> new_contacts;
   void find_candidates();
+  // the settings and tallies of one force pass shared by both paths of compute()
+  struct ForcePass {
+    bool history_update, tally_bridges, viscous_pairs;
+    double nbridges = 0.0, vbridges = 0.0, noutside = 0.0;
+  };
+  void compute_general_pair(ForcePass &pass, int ii, int c, double delx, double dely, double delz,
+                            double rsq, double radsum, bool apart);
   // the toroidal free surface of the bridges per ordered type pair, for their drying
   std::vector<std::unique_ptr<GranularLiquid::BridgeSurfaceTable>> surface_tables;
   // the values of a bridge fixed while its volume is (also used by the event engine)

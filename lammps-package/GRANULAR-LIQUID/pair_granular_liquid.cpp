@@ -714,6 +714,7 @@ void PairGranularLiquid::compute(int eflag, int vflag)
   // stops with an error otherwise), so the other steps need not count
   pass.tally_bridges = eflag_global != 0;
   pass.viscous_pairs = any_viscous;
+  const bool viscous_pairs = any_viscous;
   // the inlined common case needs the atoms' own masses and a step's history update
   const bool common_case_allowed = history_update && !fix_rigid;
   const double dt = update->dt;
@@ -755,10 +756,10 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       double *history = &allhistory[size_history * jj];
       const double *liq = history + granular_history;
       const bool bridged = liq[SLOT_LO] + liq[SLOT_HI] > 0.0;
-      // the common case inlined: touching now and in the last step (no bridge event), an
-      // inlined dry law and no lubrication force; everything else in compute_general_pair()
-      if (!common_case_allowed || apart || !touch[jj] || !model_is_fast[model_index] ||
-          (bridged && params_i[jtype].viscosity > 0.0)) {
+      // the common case inlined: touching now and in the last step (no bridge event) with an
+      // inlined dry law, with or without the bridge's lubrication force; everything else in
+      // compute_general_pair()
+      if (!common_case_allowed || apart || !touch[jj] || !model_is_fast[model_index]) {
         compute_general_pair(pass, ii, c, delx, dely, delz, rsq, radsum, apart);
         continue;
       }
@@ -783,6 +784,15 @@ void PairGranularLiquid::compute(int eflag, int vflag)
       in.dt = dt;
       in.history_update = true;
       in.history = history;
+      in.viscous = viscous_pairs && bridged && params_i[jtype].viscosity > 0.0;
+      if (in.viscous) {
+        // the bridge's lubrication force joins the dry law's forces and torques
+        const BridgeParams &bp = params_i[jtype];
+        double *cache = history + granular_history + SLOT_VISC_NORMAL;
+        viscous_coefficients(bp, 0.0, liq[SLOT_LO] + liq[SLOT_HI], radi, radius[j], cache,
+                             in.visc_normal, in.visc_tangential);
+        if (!bp.viscous_overlap) in.visc_normal = 0.0;
+      }
       GranularLiquid::FastContactResult fast;
       GranularLiquid::fast_contact_forces<true>(fast_laws[model_index], in, fast);
       double fpair[3] = {fast.forces[0], fast.forces[1], fast.forces[2]};

@@ -127,20 +127,29 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
 
   // which atoms touched or held a bridge at the end of the last step: read from the history
   // in every setup and after reneighboring (atoms may have moved between ranks or been
-  // reordered); between those the force pass below keeps it up to date
+  // reordered), with the atoms near the wall; between those the force pass below keeps the
+  // flags up to date
   auto touch_flag = [&](int i) {
     return history_one[i][dry_history + WallLiquidBridges::SLOT_TOUCH] != 0.0;
   };
   if (!history_update || neighbor->ago == 0 || (int) wall_active.size() != nlocal) {
     wall_active.resize(nlocal);
-    for (int i = 0; i < nlocal; i++) wall_active[i] = touch_flag(i);
+    near_wall.clear();
+    const double skin = neighbor->skin;
+    for (int i = 0; i < nlocal; i++) {
+      wall_active[i] = touch_flag(i);
+      const double del1 = x[i][wallstyle] - wlo, del2 = whi - x[i][wallstyle];
+      const double dwall = (del1 < del2) ? del1 : -del2;
+      const double reach = radius[i] + skin;
+      if (wiggle || wall_active[i] || dwall * dwall < reach * reach) near_wall.push_back(i);
+    }
   }
   unsigned char *active = wall_active.data();
 
   // pass 1: bridges that form or rupture in this step (none during setup, as the pair style).
   // A bridge forms only in contact and a bridged atom was active in the last step
   if (wet && history_update) {
-    for (int i = 0; i < nlocal; i++) {
+    for (const int i : near_wall) {
       if (!(mask[i] & groupbit)) continue;
       double dx[3];
       wall_vector(i, dx);
@@ -175,8 +184,13 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
   model->vj = vwall;
   model->omegaj = w0;
 
+  // the common case inlined: an unbridged particle in contact with the inlined dry law (no
+  // per-atom output, which needs the model's fields); the others through the model below
+  const bool inline_contacts = liquid.fast_contact && !peratom_flag;
+  const double dt_step = model->dt;
+
   // pass 2: forces
-  for (int i = 0; i < nlocal; i++) {
+  for (const int i : near_wall) {
     if (!(mask[i] & groupbit)) continue;
     // apart (the test of check_contact) and neither touching nor bridged in the last step:
     // its history is already clear and nothing acts, so the model need not be set up; the
@@ -185,6 +199,40 @@ void FixWallGranLiquid::post_force(int /*vflag*/)
     const double dwall = (del1 < del2) ? del1 : -del2;
     if (dwall * dwall >= radius[i] * radius[i] && !active[i]) continue;
     double *history = history_one[i];
+    if (inline_contacts) {
+      // the quantities check_contact() and contact_forces() give a flat wall (radius 0)
+      double dx[3] = {0.0, 0.0, 0.0};
+      dx[wallstyle] = dwall;
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const double radi = radius[i];
+      double *liq = history + dry_history;
+      if (rsq < radi * radi && !(liq[WallLiquidBridges::SLOT_VOLUME] > 0.0)) {
+        if (history_update) liq[WallLiquidBridges::SLOT_TOUCH] = 1.0;
+        GranularLiquid::FastContactInput in;
+        in.dx = dx;
+        in.r = sqrt(rsq);
+        in.radi = radi;
+        in.radj = 0.0;
+        in.radsum = radi;
+        in.reff = radi;
+        in.vi = v[i];
+        in.vj = vwall;
+        in.omegai = omega_atom[i];
+        in.omegaj = w0;
+        in.meff = (fix_rigid && mass_rigid[i] > 0.0) ? mass_rigid[i] : rmass[i];
+        in.dt = dt_step;
+        in.history_update = history_update;
+        in.history = history;
+        GranularLiquid::FastContactResult out;
+        GranularLiquid::fast_contact_forces<false>(liquid.fast_law, in, out);
+        for (int d = 0; d < 3; ++d) {
+          f[i][d] += out.forces[d];
+          torque[i][d] += out.torque_i[d];
+        }
+        active[i] = touch_flag(i);
+        continue;
+      }
+    }
     wall_vector(i, model->dx);
     model->radi = radius[i];
     model->radj = 0.0;

@@ -45,6 +45,11 @@ class FixWallGranLiquid : public FixWallGran, public LiquidHolder {
   // per owned atom (local index, valid until the next reneighboring): touching or bridged at
   // the end of the last step, so that the scan of apart atoms need not read their history
   std::vector<unsigned char> wall_active;
+  // the owned atoms that can touch the wall or hold a bridge with it before the next neighbor
+  // list build: found with wall_active (touching or bridged, or within the neighbor skin of
+  // contact; atoms move less than half the skin in between), all atoms for a wiggling wall;
+  // the group is tested in every step (dynamic groups)
+  std::vector<int> near_wall;
   void update_wall_image(double wlo, double whi);
 };
 

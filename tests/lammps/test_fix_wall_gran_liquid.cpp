@@ -9,6 +9,7 @@
 #include "liquid_young_laplace.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_granular_liquid.h"
 #include "update.h"
 
@@ -17,6 +18,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -251,6 +253,64 @@ TEST_F(WallLiquidTest, PullOffFromFlatWallFollowsTheSpherePlaneLaw)
   EXPECT_EQ(wall(RUPTURED), 1.0);
   EXPECT_EQ(wall(RESERVOIR), 0.0);
   EXPECT_NEAR(particle_liquid(), initial, 1e-14 * initial);
+}
+
+// a bead that starts farther from the wall than the neighbor skin enters the wall fix's list
+// of atoms near the wall at a neighbor list build before it can touch, bounces off the wall
+// with the inlined dry law, and follows the generic GranularModel's trajectory to round-off
+TEST_F(WallLiquidTest, BeadFromBeyondTheSkinBouncesAsWithTheGenericModel)
+{
+  const double skin = 2.0e-5, start_gap = 5.0 * skin, speed = 0.05;
+  struct Bounce {
+    double min_gap, z, vz, wz;
+    int builds;
+  };
+  auto bounce = [&](bool fast) {
+    make_bead(start_gap);
+    BEGIN_HIDE_OUTPUT();
+    if (!fast) {
+      command("pair_style granular/liquid fast_contact no");
+      command("pair_coeff 1 1 " + DRY +
+              " liquid mikami surface_tension 0.0728 contact_angle 20 wetting film");
+    }
+    command("neighbor " + std::to_string(skin) + " bin");
+    command("neigh_modify every 1 delay 0 check yes");
+    END_HIDE_OUTPUT();
+    add_wall("wall/gran/liquid granular " + DRY + " zplane 0.0 NULL liquid none");
+    BEGIN_HIDE_OUTPUT();
+    command("fix integrate all nve/sphere");
+    // falling at an angle, spinning: friction and rolling act during the impact
+    command("velocity all set 0.01 0 " + std::to_string(-speed));
+    command("set atom 1 omega 0 30 0");
+    command("run 0 post no");
+    END_HIDE_OUTPUT();
+    Bounce b{1e30, 0, 0, 0, 0};
+    const int nsteps = (int) (4.0 * start_gap / (speed * DT));
+    for (int n = 0; n < nsteps; n += 10) {
+      run(10);
+      b.min_gap = std::min(b.min_gap, z() - RADIUS);
+    }
+    b.z = z();
+    b.vz = lmp->atom->v[0][2];
+    b.wz = lmp->atom->omega[0][1];
+    b.builds = lmp->neighbor->ncalls;
+    BEGIN_HIDE_OUTPUT();
+    command("clear");
+    END_HIDE_OUTPUT();
+    return b;
+  };
+  const Bounce fast = bounce(true), generic = bounce(false);
+  // it touched the wall (overlap) and left it again, upwards
+  EXPECT_LT(fast.min_gap, -1.0e-8);
+  EXPECT_GT(fast.min_gap, -1.0e-5);
+  EXPECT_GT(fast.z, RADIUS);
+  EXPECT_GT(fast.vz, 0.0);
+  EXPECT_GT(fast.builds, 2);
+  EXPECT_NEAR(fast.min_gap, generic.min_gap, 1e-12 * RADIUS);
+  EXPECT_NEAR(fast.z, generic.z, 1e-12 * fast.z);
+  EXPECT_NEAR(fast.vz, generic.vz, 1e-9 * fabs(fast.vz));
+  EXPECT_NEAR(fast.wz, generic.wz, 1e-9 * fabs(fast.wz) + 1e-12);
+  EXPECT_NE(fast.wz, 30.0);    // friction changed the spin
 }
 
 TEST_F(WallLiquidTest, KeptWallLiquidIsAReservoirThatReWets)

@@ -31,7 +31,7 @@ law for those pairs. With --callgrind also the instructions per particle-step (v
 1 rank, difference of two run lengths): independent of the machine's load.
 
     python3 bench/liggghts_compare.py [--case bed|drum] [--reps 3] [--steps 5000]
-        [--ranks 1,2] [--callgrind STEPS] [--out bench/results/liggghts]
+        [--ranks 1,2] [--bind none|core] [--callgrind STEPS] [--out bench/results/liggghts]
         [--workdir /tmp/granliq_liggghts]
 
 --case drum: the same comparison in the rotating drum of decks/in.drum (radius 20 mm, length
@@ -123,9 +123,10 @@ class Launcher:
     """Runs one deck of either code through mpirun; returns the log and the CPU seconds of
     the launcher and its ranks (getrusage of the reaped children)."""
 
-    def __init__(self, lmp, liggghts, mpirun, workdir, verbose):
+    def __init__(self, lmp, liggghts, mpirun, workdir, verbose, bind="none"):
         self.binary = {"ours": lmp, "liggghts": liggghts}
         self.mpirun = mpirun
+        self.bind = bind
         self.workdir = workdir
         self.verbose = verbose
         self.env = dict(os.environ)
@@ -139,7 +140,7 @@ class Launcher:
 
     def run(self, code, deck, nprocs, name, variables, prefix=(), screen="none"):
         log = os.path.join(self.workdir, name + ".log")
-        cmd = [self.mpirun, "--oversubscribe", "--bind-to", "none", "-np", str(nprocs)] + \
+        cmd = [self.mpirun, "--oversubscribe", "--bind-to", self.bind, "-np", str(nprocs)] + \
             list(prefix) + [self.binary[code], "-in", os.path.join(DECKS, deck), "-log", log,
                             "-screen", screen, "-var", "dir", DECKS]
         if code == "ours":
@@ -410,6 +411,8 @@ def main(argv=None):
     parser.add_argument("--nsettle", type=int, default=None,
                         help="damped settle steps (default: bed 15000, drum 70000)")
     parser.add_argument("--ranks", default="1,2")
+    parser.add_argument("--bind", choices=("none", "core"), default="none",
+                        help="mpirun --bind-to for both codes' runs (default none)")
     parser.add_argument("--variants", default=None,
                         help="code:variant,... (default: bed ours:dry,ours:dry_fast,ours:wet,"
                         "ours:wet_generic,liggghts:dry,liggghts:wet; drum also "
@@ -425,7 +428,7 @@ def main(argv=None):
     os.makedirs(args.workdir, exist_ok=True)
     liggghts = ensure_liggghts()
     lmp, stamps = rb.snapshot_binary(os.path.abspath(args.lmp), args.workdir)
-    launcher = Launcher(lmp, liggghts, args.mpirun, args.workdir, args.verbose)
+    launcher = Launcher(lmp, liggghts, args.mpirun, args.workdir, args.verbose, args.bind)
     t_start = time.time()
     load_start = os.getloadavg()
     head_start = rb.git_head()    # the sources of the snapshot binary, not of a later commit
@@ -557,7 +560,7 @@ def build_results(args, configs, runs, instructions, liggghts, stamps, elapsed, 
     return {"meta": {"liggghts": liggghts_version(liggghts), "lmp_snapshot": stamps,
                      "git_head": head_start, "cpu": rb.cpu_model(),
                      "host": platform.node(), "reps": args.reps, "steps": args.steps,
-                     "warm": args.warm, "dt": 1e-6, "elapsed_s": elapsed,
+                     "warm": args.warm, "dt": 1e-6, "elapsed_s": elapsed, "bind": args.bind,
                      "load_start": load_start, "load_end": os.getloadavg()},
             "table": table}
 
@@ -568,11 +571,11 @@ def markdown(results):
     case = CASES[meta.get("case", "bed")]
     out = ["# Side-by-side with LIGGGHTS: %s" % case["title"], "",
            "%s; this package at %s; %d interleaved repetitions of %d timed steps (dt = %s s, "
-           "%d untimed before), newton off (ours wet_newton: on); %s; load average %.1f at "
-           "the start, %.1f at the end; %.0f s." % (
+           "%d untimed before), newton off (ours wet_newton: on), ranks bound to %s; %s; "
+           "load average %.1f at the start, %.1f at the end; %.0f s." % (
                meta["liggghts"], meta["git_head"], meta["reps"], meta["steps"], case["dt"],
-               meta["warm"], meta["cpu"], meta["load_start"][0], meta["load_end"][0],
-               meta["elapsed_s"]), "",
+               meta["warm"], meta.get("bind", "none"), meta["cpu"], meta["load_start"][0],
+               meta["load_end"][0], meta["elapsed_s"]), "",
            "| code | variant | ranks | us / particle-step, wall [min - max] | "
            "us / particle-step, CPU [min - max] | instructions / particle-step | Pair s | "
            "Modify s | contacts | bridges | wet pairs within rupture (touching) | "
